@@ -108,6 +108,77 @@ Index TriangleFaceIndex::Find(Index a, Index b, Index c) const
   return InvalidIndex;
 }
 
+void TriangleFaceIndex::Rehash(std::size_t slots)
+{
+  std::vector<Key> keys(slots, Key{ InvalidIndex, InvalidIndex, InvalidIndex });
+  std::vector<Index> values(slots, InvalidIndex);
+  std::vector<char> constrained(slots, 0);
+  this->Keys.swap(keys);
+  this->Values.swap(values);
+  this->ConstrainedValue.swap(constrained);
+  const std::size_t mask = slots - 1;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    if (keys[i].a == InvalidIndex)
+      continue;
+    std::size_t h = this->Slot(keys[i]);
+    while (this->Keys[h].a != InvalidIndex)
+      h = (h + 1) & mask;
+    this->Keys[h] = keys[i];
+    this->Values[h] = values[i];
+    this->ConstrainedValue[h] = constrained[i];
+  }
+}
+
+void TriangleFaceIndex::Add(const TetMesh& mesh, Index s)
+{
+  const std::size_t used = static_cast<std::size_t>(std::max<Index>(this->IndexedCount, 0));
+  if (this->Keys.empty() || 2 * (used + 1) >= this->Keys.size())
+    this->Rehash(PowerOfTwoAtLeast(4 * (used + 1)));
+  const Index* v = mesh.Triangle(s);
+  this->Insert(s, v[0], v[1], v[2], mesh.triRefs[s] == ConstrainedFaceRef);
+  ++this->IndexedCount;
+}
+
+void TriangleFaceIndex::Remove(const TetMesh& mesh, Index s)
+{
+  const Index* v = mesh.Triangle(s);
+  const Key k = SortedKey(v[0], v[1], v[2]);
+  const std::size_t mask = this->Keys.size() - 1;
+  std::size_t h = this->Slot(k);
+  for (; this->Keys[h].a != InvalidIndex; h = (h + 1) & mask)
+    if (this->Keys[h].a == k.a && this->Keys[h].b == k.b && this->Keys[h].c == k.c)
+      break;
+  if (this->Keys[h].a == InvalidIndex || this->Values[h] != s)
+    return; // not indexed (a second copy on the same face)
+  --this->PointTriangles[k.a];
+  --this->PointTriangles[k.b];
+  --this->PointTriangles[k.c];
+  --this->IndexedCount;
+  // Backward-shift deletion keeps every probe sequence unbroken.
+  std::size_t hole = h;
+  for (std::size_t j = (h + 1) & mask; this->Keys[j].a != InvalidIndex; j = (j + 1) & mask)
+  {
+    const std::size_t home = this->Slot(this->Keys[j]);
+    const bool movable = hole <= j ? (home <= hole || home > j) : (home <= hole && home > j);
+    if (!movable)
+      continue;
+    this->Keys[hole] = this->Keys[j];
+    this->Values[hole] = this->Values[j];
+    this->ConstrainedValue[hole] = this->ConstrainedValue[j];
+    hole = j;
+  }
+  this->Keys[hole] = Key{ InvalidIndex, InvalidIndex, InvalidIndex };
+  this->Values[hole] = InvalidIndex;
+  this->ConstrainedValue[hole] = 0;
+}
+
+void TriangleFaceIndex::Sync(const TetMesh& mesh)
+{
+  this->IndexedCapacity = mesh.TriangleCapacity();
+  this->IndexedCount = mesh.NumberOfTriangles();
+}
+
 void TriangleFaceIndex::Insert(Index s, Index a, Index b, Index c, bool constrained)
 {
   const Key k = SortedKey(a, b, c);
@@ -145,7 +216,7 @@ CavityOperator::CavityOperator(const CavityOptions& options)
 
 void CavityOperator::Attach(const TetMesh& mesh)
 {
-  this->Triangles.Build(mesh);
+  this->TriangleIndex.Build(mesh);
   this->AttachedMesh = &mesh;
 }
 
@@ -178,7 +249,7 @@ CavityState CavityOperator::Begin(const TetMesh& mesh)
   this->BoundaryVerified = false;
   if (!mesh.HasAdjacency())
     return CavityState::Inconsistent;
-  if (this->AttachedMesh != &mesh || !this->Triangles.Matches(mesh))
+  if (this->AttachedMesh != &mesh || !this->TriangleIndex.Matches(mesh))
     this->Attach(mesh);
   const std::size_t capacity = static_cast<std::size_t>(mesh.TetCapacity());
   if (this->TetMark.size() < capacity)
@@ -202,7 +273,7 @@ CavityOperator::Wall CavityOperator::FaceWall(const TetMesh& mesh, Index t, int 
   // Triangles first: a piece's cut faces carry a constrained triangle and
   // have no neighbour, and must read as constrained, not as the boundary.
   const Index* v = mesh.Tet(t);
-  const Index s = this->Triangles.Find(
+  const Index s = this->TriangleIndex.Find(
     v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)], v[TetMesh::FaceVertex(f, 2)]);
   if (s != InvalidIndex)
     return mesh.triRefs[s] == ConstrainedFaceRef ? Wall::Constrained : Wall::Surface;
@@ -503,7 +574,7 @@ CavityState CavityOperator::Correct(const TetMesh& mesh, const double* p)
   {
     const Index* v = mesh.Tet(code / 4);
     const int f = code % 4;
-    const Index s = this->Triangles.Find(
+    const Index s = this->TriangleIndex.Find(
       v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)], v[TetMesh::FaceVertex(f, 2)]);
     if (s != InvalidIndex && mesh.triRefs[s] == ConstrainedFaceRef)
       this->TouchesConstrained = true;
@@ -768,6 +839,36 @@ CavityState CavityOperator::InsertPoint(TetMesh& mesh, const Point3& p,
   if (state != CavityState::Ok)
     return state;
   return this->Commit(mesh, p, metricAtP, newPoint);
+}
+
+CavityState CavityOperator::SplitEdgeAt(TetMesh& mesh, Index a, Index b, Index tetOfEdge,
+  const Point3& p, const SymTensor& metricAtP, Index* newPoint)
+{
+  if (newPoint)
+    *newPoint = InvalidIndex;
+  const CavityState state = this->BuildEdgeCavity(mesh, p.data(), metricAtP, a, b, tetOfEdge);
+  if (state != CavityState::Ok)
+    return state;
+  return this->Commit(mesh, p, metricAtP, newPoint);
+}
+
+Index CavityOperator::AddTriangle(TetMesh& mesh, Index a, Index b, Index c, int ref)
+{
+  if (this->AttachedMesh != &mesh || !this->TriangleIndex.Matches(mesh))
+    this->Attach(mesh);
+  const Index s = mesh.AddTriangle(a, b, c, ref);
+  this->TriangleIndex.Add(mesh, s);
+  this->TriangleIndex.Sync(mesh);
+  return s;
+}
+
+void CavityOperator::RemoveTriangle(TetMesh& mesh, Index s)
+{
+  if (this->AttachedMesh != &mesh || !this->TriangleIndex.Matches(mesh))
+    this->Attach(mesh);
+  this->TriangleIndex.Remove(mesh, s);
+  mesh.RemoveTriangle(s);
+  this->TriangleIndex.Sync(mesh);
 }
 
 CavityState CavityOperator::SplitEdge(

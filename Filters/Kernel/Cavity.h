@@ -44,10 +44,16 @@ public:
   /// Triangle lying on the face (a, b, c) in any vertex order, or InvalidIndex.
   Index Find(Index a, Index b, Index c) const;
 
+  /// Keeps the index in step with a triangle the caller has just added to
+  /// (or is about to remove from) `mesh`; amortised O(1), the table grows.
+  void Add(const TetMesh& mesh, Index s);
+  void Remove(const TetMesh& mesh, Index s);
+  /// Records the mesh's triangle counts after a sequence of Add/Remove.
+  void Sync(const TetMesh& mesh);
+
 private:
-  // Build sizes the table for its triangles; the surface step, which edits
-  // triangles, will add growth and erasure.
   void Insert(Index s, Index a, Index b, Index c, bool constrained);
+  void Rehash(std::size_t slots);
   struct Key
   {
     Index a, b, c; // a < b < c; a == InvalidIndex marks an empty slot
@@ -141,6 +147,26 @@ public:
   /// The mesh must have a metric.
   CavityState SplitEdge(TetMesh& mesh, Index a, Index b, Index tetOfEdge,
     Index* newPoint = nullptr);
+  /// The same with the caller's point on (or next to) the edge and its metric
+  /// (the remesher interpolates it from the background mesh).
+  CavityState SplitEdgeAt(TetMesh& mesh, Index a, Index b, Index tetOfEdge, const Point3& p,
+    const SymTensor& metricAtP, Index* newPoint = nullptr);
+
+  /// Adds the point p with its metric and reconnects it to the cavity just
+  /// built for it (BuildDelaunayCavity or BuildEdgeCavity at the same p):
+  /// lets the caller inspect the cavity first.
+  CavityState InsertIntoCavity(TetMesh& mesh, const Point3& p, const SymTensor& metricAtP,
+    Index* newPoint = nullptr)
+  {
+    return this->Commit(mesh, p, metricAtP, newPoint);
+  }
+
+  /// The surface triangles as the operator sees them. Operators that edit
+  /// triangles (the remesher's surface steps) add and remove them here too,
+  /// so that the index is never rebuilt over the whole surface.
+  TriangleFaceIndex& Triangles() { return this->TriangleIndex; }
+  Index AddTriangle(TetMesh& mesh, Index a, Index b, Index c, int ref);
+  void RemoveTriangle(TetMesh& mesh, Index s);
 
   // ---- the last cavity ----
   /// Its tets: first the required ones (containing P / the edge).
@@ -213,7 +239,7 @@ private:
 
   CavityOptions Opts;
   CavityCounters Totals;
-  TriangleFaceIndex Triangles;
+  TriangleFaceIndex TriangleIndex;
   const TetMesh* AttachedMesh = nullptr;
   MetricFrame Frame{};
 

@@ -1,0 +1,220 @@
+// Edge collapse: a point of a short edge is removed by reconnecting its ball
+// to the other end b (the cavity of the point, reconnected to a vertex of its
+// boundary). Surface points collapse along their surface, ridge points along
+// their ridge; corners and constrained points never go.
+#include "Interface.h"
+#include "RemeshState.h"
+
+#include <algorithm>
+
+namespace paraadapt
+{
+namespace
+{
+const int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+
+/// Whether a may go onto b, from the kinds alone.
+bool KindsAllow(RemeshState& state, Index a, Index b, bool edgeOnSurface)
+{
+  switch (state.Features.Kind(a))
+  {
+    case PointKind::Interior:
+      return true;
+    case PointKind::Surface:
+      return edgeOnSurface;
+    case PointKind::Ridge:
+      return state.Features.IsRidgeEdge(a, b);
+    default:
+      return false;
+  }
+}
+
+/// Collapses a onto b; false (mesh unchanged) when invalid or worse.
+bool Collapse(RemeshState& state, Index a, Index b)
+{
+  TetMesh& mesh = state.Mesh;
+  std::vector<Index>& ball = state.TetsA;
+  if (!state.Ball(a, ball, 512))
+    return false;
+  // The shell of ab: the tets of the ball holding b.
+  bool edgeOnSurface = false;
+  {
+    std::vector<Index>& shell = state.TetsB;
+    shell.clear();
+    for (const Index t : ball)
+    {
+      const Index* v = mesh.Tet(t);
+      if (v[0] == b || v[1] == b || v[2] == b || v[3] == b)
+        shell.push_back(t);
+    }
+    if (shell.empty())
+      return false;
+    bool constrained = false;
+    edgeOnSurface = state.EdgeOnTriangle(a, b, shell, &constrained);
+    if (constrained)
+      return false;
+  }
+  if (!KindsAllow(state, a, b, edgeOnSurface))
+    return false;
+  // Link condition on vertices: the common neighbours of a and b are the
+  // ring of the edge, so the collapse cannot pinch the mesh.
+  const std::uint32_t ofA = state.NextPointStamp();
+  const std::uint32_t ofRing = state.NextPointStamp();
+  for (const Index t : ball)
+  {
+    const Index* v = mesh.Tet(t);
+    const bool holdsB = v[0] == b || v[1] == b || v[2] == b || v[3] == b;
+    for (int k = 0; k < 4; ++k)
+      if (v[k] != a && v[k] != b)
+        state.PointMark[v[k]] = holdsB ? ofRing : std::max(state.PointMark[v[k]], ofA);
+  }
+  std::vector<Index>& ballB = state.TetsB;
+  if (!state.Ball(b, ballB, 512))
+    return false;
+  for (const Index t : ballB)
+  {
+    const Index* v = mesh.Tet(t);
+    for (int k = 0; k < 4; ++k)
+      if (state.PointMark[v[k]] == ofA)
+        return false;
+  }
+  // The new tets, checked before anything changes.
+  LocalChange& change = state.Change;
+  change.Clear();
+  double oldWorst = 2.0, newWorst = 2.0;
+  for (const Index t : ball)
+  {
+    const Index* v = mesh.Tet(t);
+    oldWorst = std::min(oldWorst, state.Quality(v));
+    change.oldTets.push_back(t);
+    if (v[0] == b || v[1] == b || v[2] == b || v[3] == b)
+      continue;
+    std::array<Index, 4> w{ v[0], v[1], v[2], v[3] };
+    for (Index& x : w)
+      if (x == a)
+        x = b;
+    if (!state.Positive(w[0], w[1], w[2], w[3]))
+      return false;
+    newWorst = std::min(newWorst, state.Quality(w.data()));
+    change.newTets.push_back(w);
+    change.newTetRefs.push_back(mesh.tetRefs[t]);
+  }
+  if (change.newTets.empty())
+    return false;
+  // Quality: never below the old worst unless still good.
+  if (newWorst < std::min(oldWorst, state.Options.collapseQuality) * state.Options.collapseQualityRatio)
+    return false;
+  // No new edge too long (it would be split again): not above the split
+  // length, or, in a mesh still far from unit, not above a's longest edge.
+  {
+    double longestAtA = state.Options.splitLength;
+    std::uint32_t seen = state.NextPointStamp();
+    for (const Index t : ball)
+      for (int k = 0; k < 4; ++k)
+      {
+        const Index x = mesh.Tet(t)[k];
+        if (x != a && state.PointMark[x] != seen)
+        {
+          state.PointMark[x] = seen;
+          longestAtA = std::max(longestAtA, state.Length(a, x));
+        }
+      }
+    seen = state.NextPointStamp();
+    for (const auto& w : change.newTets)
+      for (const Index x : w)
+        if (x != b && state.PointMark[x] != seen)
+        {
+          state.PointMark[x] = seen;
+          if (state.Length(b, x) > longestAtA)
+            return false;
+        }
+  }
+  // Triangles of a: the two on ab go, the others move to b.
+  if (edgeOnSurface || state.Features.Kind(a) != PointKind::Interior)
+  {
+    for (const Index t : ball)
+    {
+      const Index* v = mesh.Tet(t);
+      for (int f = 0; f < 4; ++f)
+      {
+        if (v[f] == a)
+          continue;
+        const Index x = v[TetMesh::FaceVertex(f, 0)], y = v[TetMesh::FaceVertex(f, 1)],
+                    z = v[TetMesh::FaceVertex(f, 2)];
+        const Index s = state.TriangleOn(x, y, z);
+        if (s == InvalidIndex ||
+          std::find(change.oldTriangles.begin(), change.oldTriangles.end(), s) !=
+            change.oldTriangles.end())
+          continue;
+        change.oldTriangles.push_back(s);
+        const Index* u = mesh.Triangle(s);
+        if (u[0] == b || u[1] == b || u[2] == b)
+          continue;
+        std::array<Index, 3> w{ u[0], u[1], u[2] };
+        for (Index& c : w)
+          if (c == a)
+            c = b;
+        if (state.TriangleOn(w[0], w[1], w[2]) != InvalidIndex)
+          return false; // the surface would fold onto itself
+        change.newTriangles.push_back(w);
+        change.newTriangleRefs.push_back(mesh.triRefs[s]);
+      }
+    }
+  }
+  if (!state.Apply(change))
+    return false;
+  if (state.Features.Kind(a) == PointKind::Ridge)
+  {
+    // a's other ridge edge, (a, c), becomes (b, c).
+    state.Features.RemoveRidgeEdge(a, b);
+    for (const auto& w : state.Change.newTets)
+      for (const Index c : w)
+        if (c != b && state.Features.IsRidgeEdge(a, c))
+        {
+          state.Features.RemoveRidgeEdge(a, c);
+          state.Features.AddRidgeEdge(b, c);
+        }
+  }
+  state.Features.SetKind(a, PointKind::Removed);
+  state.PointTet[a] = InvalidIndex;
+  state.Touch(b);
+  return true;
+}
+} // namespace
+
+std::int64_t CollapseShortEdges(RemeshState& state)
+{
+  TetMesh& mesh = state.Mesh;
+  const double limit = state.Options.collapseLength;
+  std::int64_t applied = 0;
+  const Index capacity = mesh.TetCapacity();
+  for (Index t = 0; t < capacity; ++t)
+  {
+    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t))
+      continue;
+    const Index* v = mesh.Tet(t);
+    double shortest = limit;
+    int edge = -1;
+    for (int e = 0; e < 6; ++e)
+    {
+      const double l = state.Length(v[TetEdges[e][0]], v[TetEdges[e][1]]);
+      if (l < shortest)
+      {
+        shortest = l;
+        edge = e;
+      }
+    }
+    if (edge < 0)
+      continue;
+    const Index a = v[TetEdges[edge][0]], b = v[TetEdges[edge][1]];
+    if (Collapse(state, a, b) || Collapse(state, b, a))
+    {
+      ++state.Counts.collapses;
+      ++applied;
+    }
+    else
+      ++state.Counts.refused;
+  }
+  return applied;
+}
+} // namespace paraadapt

@@ -1,0 +1,269 @@
+// Edge split: a point on every edge longer than the split length, inserted
+// by the anisotropic Delaunay cavity in the volume, by splitting the shell
+// and its two triangles on the surface. One sweep inserts an independent
+// set: the points of a new ball wait for the next sweep.
+#include "Interface.h"
+#include "Metric.h"
+#include "RemeshState.h"
+
+#include <cmath>
+#include <ostream>
+
+namespace paraadapt
+{
+namespace
+{
+const int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+
+/// The point of ab at half its metric length when the size varies linearly
+/// along the edge: at s = sqrt(lb) / (sqrt(la) + sqrt(lb)) from a.
+Point3 MetricMidpoint(const RemeshState& state, Index a, Index b)
+{
+  const double* xa = state.Mesh.PointPtr(a);
+  const double* xb = state.Mesh.PointPtr(b);
+  const double v[3] = { xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2] };
+  const double la = LengthAt(state.MetricRef(a), v);
+  const double lb = LengthAt(state.MetricRef(b), v);
+  double s = 0.5;
+  if (la > 0 && lb > 0)
+    s = std::sqrt(lb) / (std::sqrt(la) + std::sqrt(lb));
+  s = std::min(0.75, std::max(0.25, s));
+  Point3 p;
+  for (int k = 0; k < 3; ++k)
+    // Equal coordinates stay exactly equal: a point of an axis-aligned face
+    // or ridge stays on it.
+    p[k] = xa[k] == xb[k] ? xa[k] : xa[k] + s * v[k];
+  return p;
+}
+
+/// Whether a vertex around the edge (the shell's ring, the points nearest
+/// to its midpoint) lies closer to p than the least insertion distance in
+/// the metric at p: the point would make a short edge.
+bool TooClose(RemeshState& state, Index a, Index b, Index t, const Point3& p, const SymTensor& m)
+{
+  const TetMesh& mesh = state.Mesh;
+  bool closed = false;
+  if (!state.Shell(a, b, t, state.TetsA, state.RingA, closed))
+    return true;
+  for (const Index c : state.RingA)
+  {
+    const double* x = mesh.PointPtr(c);
+    const double d[3] = { x[0] - p[0], x[1] - p[1], x[2] - p[2] };
+    if (LengthAt(m, d) < state.Options.insertionDistance)
+      return true;
+  }
+  return false;
+}
+
+/// Whether the ball that P would get is no worse than the cavity it
+/// replaces, or good anyway: a valid cavity can still make flat tets when P
+/// comes close to a face of its boundary.
+bool GoodBall(RemeshState& state, const Point3& p, const SymTensor& m)
+{
+  const TetMesh& mesh = state.Mesh;
+  double oldWorst = 2.0;
+  for (const Index t : state.Cavity.Tets())
+    oldWorst = std::min(oldWorst, state.Quality(mesh.Tet(t)));
+  const double floor = std::min(oldWorst, state.Options.insertionQuality);
+  for (const Index code : state.Cavity.BoundaryFaces())
+  {
+    const Index* v = mesh.Tet(code / 4);
+    const int f = code % 4;
+    const double* x[4];
+    const SymTensor* metrics[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      x[k] = k == f ? p.data() : mesh.PointPtr(v[k]);
+      metrics[k] = k == f ? &m : &state.MetricRef(v[k]);
+    }
+    if (MeanRatioQuality(x, metrics) < floor)
+      return false;
+  }
+  return true;
+}
+
+/// Bisects the edge ab: each tet of its shell in two, each triangle on ab in
+/// two. The point stays on the edge, so on the edge's planes. Used on the
+/// surface, and in the volume when the Delaunay ball would be poor.
+bool BisectShell(RemeshState& state, Index a, Index b, Index t, const Point3& p,
+  const SymTensor& m, Index hint)
+{
+  TetMesh& mesh = state.Mesh;
+  std::vector<Index>& shell = state.TetsA;
+  bool closed = false;
+  if (!state.Shell(a, b, t, shell, state.RingA, closed))
+    return false;
+  bool constrained = false;
+  const bool onSurface = state.EdgeOnTriangle(a, b, shell, &constrained);
+  if (constrained)
+    return false;
+  const PointKind ka = state.Features.Kind(a), kb = state.Features.Kind(b);
+  if (onSurface && ka == PointKind::Frozen && kb == PointKind::Frozen)
+    return false;
+  const bool ridge = state.Features.IsRidgeEdge(a, b);
+  // The new point first (dropped again if the split is refused).
+  const Index q = mesh.AddPoint(p);
+  std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(q));
+  LocalChange& change = state.Change;
+  change.Clear();
+  bool valid = true;
+  for (const Index s : shell)
+  {
+    const Index* v = mesh.Tet(s);
+    change.oldTets.push_back(s);
+    for (const Index replaced : { a, b })
+    {
+      std::array<Index, 4> w{ v[0], v[1], v[2], v[3] };
+      for (Index& x : w)
+        if (x == replaced)
+          x = q;
+      const bool positive = state.Positive(w[0], w[1], w[2], w[3]);
+      if (!positive && state.Options.verbosity >= 3 && state.Options.log)
+        *state.Options.log << "  tet " << s << " (" << v[0] << " " << v[1] << " " << v[2] << " "
+                           << v[3] << ") a " << a << " b " << b << " q " << q << " orig "
+                           << state.Positive(v[0], v[1], v[2], v[3]) << " shell "
+                           << shell.size() << "\n";
+      valid = valid && positive;
+      change.newTets.push_back(w);
+      change.newTetRefs.push_back(mesh.tetRefs[s]);
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      if (v[f] == a || v[f] == b)
+        continue;
+      const Index x = v[TetMesh::FaceVertex(f, 0)], y = v[TetMesh::FaceVertex(f, 1)],
+                  z = v[TetMesh::FaceVertex(f, 2)];
+      const Index tri = state.TriangleOn(x, y, z);
+      if (tri == InvalidIndex ||
+        std::find(change.oldTriangles.begin(), change.oldTriangles.end(), tri) !=
+          change.oldTriangles.end())
+        continue;
+      change.oldTriangles.push_back(tri);
+      const Index* u = mesh.Triangle(tri);
+      for (const Index replaced : { a, b })
+      {
+        std::array<Index, 3> w{ u[0], u[1], u[2] };
+        for (Index& c : w)
+          if (c == replaced)
+            c = q;
+        change.newTriangles.push_back(w);
+        change.newTriangleRefs.push_back(mesh.triRefs[tri]);
+      }
+    }
+  }
+  // The per-point arrays must hold q before Apply records its tets.
+  state.NotePoint(
+    q, !onSurface ? PointKind::Interior : ridge ? PointKind::Ridge : PointKind::Surface, hint);
+  const bool applied = valid && state.Apply(change);
+  if (!applied && state.Options.verbosity >= 3 && state.Options.log)
+    *state.Options.log << "surface split refused: " << (valid ? "topology" : "orientation") << "\n";
+  if (!applied)
+  {
+    mesh.coords.resize(3 * std::size_t(q));
+    mesh.metric.resize(6 * std::size_t(q));
+    if (!mesh.pointGlobalIds.empty())
+      mesh.pointGlobalIds.resize(q);
+    return false;
+  }
+  if (ridge)
+  {
+    state.Features.RemoveRidgeEdge(a, b);
+    state.Features.AddRidgeEdge(a, q);
+    state.Features.AddRidgeEdge(q, b);
+  }
+  return true;
+}
+
+/// Splits the edge ab of tet t at its metric midpoint: by the Delaunay
+/// cavity in the volume, by the shell on the surface.
+bool SplitEdge(RemeshState& state, Index a, Index b, Index t)
+{
+  TetMesh& mesh = state.Mesh;
+  const Point3 p = MetricMidpoint(state, a, b);
+  Index hint = state.BackgroundHint[a];
+  const SymTensor m = state.Background.Evaluate(p.data(), hint);
+  Index q = InvalidIndex;
+  if (TooClose(state, a, b, t, p, m))
+  {
+    if (state.Options.verbosity >= 3 && state.Options.log)
+      *state.Options.log << "split refused: too close\n";
+    return false;
+  }
+  CavityState result = state.Options.delaunayInsertion
+    ? state.Cavity.BuildEdgeCavity(mesh, p.data(), m, a, b, t)
+    : CavityState::OnSurface;
+  if (result == CavityState::Ok && !GoodBall(state, p, m))
+    return false; // a poor ball: the next sweep may find a better point
+  if (result == CavityState::Ok)
+    result = state.Cavity.InsertIntoCavity(mesh, p, m, &q);
+  if (result == CavityState::Ok)
+  {
+    state.NotePoint(q, PointKind::Interior, hint);
+    state.Created = state.Cavity.NewTets();
+    state.NoteNewTets(state.Created);
+    ++state.Counts.splits;
+    return true;
+  }
+  if (result == CavityState::OnSurface && BisectShell(state, a, b, t, p, m, hint))
+  {
+    ++state.Counts.surfaceSplits;
+    return true;
+  }
+  if (state.Options.verbosity >= 3 && state.Options.log)
+    *state.Options.log << "split refused: " << CavityStateName(result) << "\n";
+  return false;
+}
+} // namespace
+
+std::int64_t SplitLongEdges(RemeshState& state)
+{
+  TetMesh& mesh = state.Mesh;
+  const double limit = state.Options.splitLength;
+  std::int64_t applied = 0;
+  // The ends of split edges and the new points wait for the next sweep, so
+  // that a sweep does not split the same neighbourhood over and over.
+  const std::uint32_t locked = state.NextPointStamp();
+  const Index capacity = mesh.TetCapacity();
+  for (Index t = 0; t < capacity; ++t)
+  {
+    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t))
+      continue;
+    const Index* v = mesh.Tet(t);
+    std::pair<double, int> candidates[6];
+    int count = 0;
+    for (int e = 0; e < 6; ++e)
+    {
+      const Index a = v[TetEdges[e][0]], b = v[TetEdges[e][1]];
+      if (state.PointMark[a] == locked || state.PointMark[b] == locked)
+        continue;
+      const double l = state.Length(a, b);
+      if (l > limit)
+        candidates[count++] = { l, e };
+    }
+    if (count == 0)
+      continue;
+    // Longest first (at most 6: an insertion sort).
+    for (int i = 1; i < count; ++i)
+      for (int j = i; j > 0 && candidates[j].first > candidates[j - 1].first; --j)
+        std::swap(candidates[j], candidates[j - 1]);
+    bool done = false;
+    Index a = InvalidIndex, b = InvalidIndex;
+    for (int i = 0; i < count && !done; ++i)
+    {
+      a = v[TetEdges[candidates[i].second][0]];
+      b = v[TetEdges[candidates[i].second][1]];
+      done = SplitEdge(state, a, b, t);
+    }
+    if (!done)
+    {
+      ++state.Counts.refused;
+      continue;
+    }
+    ++applied;
+    state.GrowPointMarks();
+    state.PointMark[a] = state.PointMark[b] = locked;
+    state.PointMark[mesh.NumberOfPoints() - 1] = locked;
+  }
+  return applied;
+}
+} // namespace paraadapt

@@ -1,0 +1,307 @@
+// Edge and face swaps: the shell of an interior edge (or the two tets of an
+// interior face) is a cavity reconnected without the edge (with a new edge).
+// The new configuration with the best worst quality is taken when it beats
+// the old worst quality.
+#include "Interface.h"
+#include "Predicates.h"
+#include "RemeshState.h"
+
+#include <algorithm>
+
+namespace paraadapt
+{
+namespace
+{
+const int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+constexpr int MaxRing = 8;
+constexpr double Gain = 1e-3; // the least improvement worth a swap
+
+/// Worst quality of the two tets that the triangle (i, j, k) of the ring
+/// makes with a and b, or -1 if one of them is not positive.
+struct RingTriangulation
+{
+  RemeshState* state;
+  Index a, b;
+  const Index* ring;
+  int n;
+  double cost[MaxRing][MaxRing][MaxRing];
+  double best[MaxRing][MaxRing];
+  int split[MaxRing][MaxRing];
+
+  double Triangle(int i, int j, int k)
+  {
+    double& c = cost[i][j][k];
+    if (c > -2.0)
+      return c;
+    const Index x = ring[i], y = ring[j], z = ring[k];
+    if (!state->Positive(x, y, z, b) || !state->Positive(x, z, y, a))
+      return c = -1.0;
+    return c = std::min(state->Quality(x, y, z, b), state->Quality(x, z, y, a));
+  }
+
+  /// Best worst quality over the triangulations of the polygon ring[i..j].
+  double Solve()
+  {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k)
+          cost[i][j][k] = -3.0;
+    for (int gap = 1; gap < n; ++gap)
+      for (int i = 0; i + gap < n; ++i)
+      {
+        const int j = i + gap;
+        if (gap == 1)
+        {
+          best[i][j] = 2.0;
+          continue;
+        }
+        best[i][j] = -1.0;
+        split[i][j] = -1;
+        for (int k = i + 1; k < j; ++k)
+        {
+          const double q = std::min(std::min(best[i][k], best[k][j]), this->Triangle(i, k, j));
+          if (q > best[i][j])
+          {
+            best[i][j] = q;
+            split[i][j] = k;
+          }
+        }
+      }
+    return best[0][n - 1];
+  }
+
+  void Emit(int i, int j, LocalChange& change, int ref)
+  {
+    if (j - i < 2)
+      return;
+    const int k = split[i][j];
+    const Index x = ring[i], y = ring[k], z = ring[j];
+    change.newTets.push_back({ x, y, z, b });
+    change.newTets.push_back({ x, z, y, a });
+    change.newTetRefs.push_back(ref);
+    change.newTetRefs.push_back(ref);
+    this->Emit(i, k, change, ref);
+    this->Emit(k, j, change, ref);
+  }
+};
+
+bool SwapEdge(RemeshState& state, RingTriangulation& solver, Index a, Index b, Index t)
+{
+  TetMesh& mesh = state.Mesh;
+  std::vector<Index>& shell = state.TetsA;
+  std::vector<Index>& ring = state.RingA;
+  bool closed = false;
+  if (!state.Shell(a, b, t, shell, ring, closed, MaxRing) || !closed || ring.size() < 3 ||
+    ring.size() > static_cast<std::size_t>(MaxRing))
+    return false;
+  if (state.EdgeOnTriangle(a, b, shell, nullptr))
+    return false; // surface and constrained edges are not swapped here
+  const int ref = mesh.tetRefs[shell[0]];
+  double oldWorst = 2.0;
+  for (const Index s : shell)
+  {
+    if (mesh.tetRefs[s] != ref)
+      return false;
+    oldWorst = std::min(oldWorst, state.Quality(mesh.Tet(s)));
+  }
+  // Orient the ring so that (a, b, ring[i], ring[i+1]) are positive.
+  if (!state.Positive(a, b, ring[0], ring[1]))
+    std::swap(a, b);
+  solver.state = &state;
+  solver.a = a;
+  solver.b = b;
+  solver.ring = ring.data();
+  solver.n = static_cast<int>(ring.size());
+  const double q = solver.Solve();
+  if (!(q > oldWorst + Gain))
+    return false;
+  LocalChange& change = state.Change;
+  change.Clear();
+  change.oldTets = shell;
+  solver.Emit(0, solver.n - 1, change, ref);
+  return state.Apply(change);
+}
+
+/// Swaps the surface edge ab (two coplanar triangles of one reference, no
+/// ridge) for the edge cd between their apexes: the open shell from c to d,
+/// closed by cd, is triangulated as a closed one, and the two triangles
+/// become (c, d, a) and (c, d, b).
+bool SwapSurfaceEdge(RemeshState& state, RingTriangulation& solver, Index a, Index b, Index t)
+{
+  TetMesh& mesh = state.Mesh;
+  if (state.Features.IsRidgeEdge(a, b))
+    return false;
+  const PointKind ka = state.Features.Kind(a), kb = state.Features.Kind(b);
+  if (ka == PointKind::Frozen || kb == PointKind::Frozen || ka == PointKind::Interior ||
+    kb == PointKind::Interior)
+    return false;
+  std::vector<Index>& shell = state.TetsA;
+  std::vector<Index>& ring = state.RingA;
+  bool closed = false;
+  if (!state.Shell(a, b, t, shell, ring, closed, MaxRing) || closed || ring.size() < 3 ||
+    ring.size() > static_cast<std::size_t>(MaxRing))
+    return false;
+  const Index c = ring.front(), d = ring.back();
+  // The shell's two end faces (a, b, c) and (a, b, d) carry the triangles;
+  // no other face around ab may carry one.
+  const Index sc = state.TriangleOn(a, b, c), sd = state.TriangleOn(a, b, d);
+  if (sc == InvalidIndex || sd == InvalidIndex || mesh.triRefs[sc] != mesh.triRefs[sd] ||
+    mesh.triRefs[sc] == ConstrainedFaceRef)
+    return false;
+  for (std::size_t i = 1; i + 1 < ring.size(); ++i)
+    if (state.TriangleOn(a, b, ring[i]) != InvalidIndex)
+      return false;
+  if (Orient3d(mesh.PointPtr(a), mesh.PointPtr(b), mesh.PointPtr(c), mesh.PointPtr(d)) != 0)
+    return false; // not planar: the surface would change
+  // cd must not be an edge already.
+  std::vector<Index>& ballC = state.TetsB;
+  if (!state.Ball(c, ballC, 512))
+    return false;
+  for (const Index u : ballC)
+  {
+    const Index* w = mesh.Tet(u);
+    if (w[0] == d || w[1] == d || w[2] == d || w[3] == d)
+      return false;
+  }
+  const int ref = mesh.tetRefs[shell[0]];
+  double oldWorst = 2.0;
+  for (const Index s : shell)
+  {
+    if (mesh.tetRefs[s] != ref)
+      return false;
+    oldWorst = std::min(oldWorst, state.Quality(mesh.Tet(s)));
+  }
+  if (!state.Positive(a, b, ring[0], ring[1]))
+    std::swap(a, b);
+  solver.state = &state;
+  solver.a = a;
+  solver.b = b;
+  solver.ring = ring.data();
+  solver.n = static_cast<int>(ring.size());
+  const double q = solver.Solve();
+  if (!(q > oldWorst + Gain))
+    return false;
+  LocalChange& change = state.Change;
+  change.Clear();
+  change.oldTets = shell;
+  solver.Emit(0, solver.n - 1, change, ref);
+  // The new triangles keep the orientation convention of the old ones: a
+  // triangle facing out of its tet stays so.
+  const bool outward = [&] {
+    const Index* u = mesh.Triangle(sc);
+    const Index other = [&] {
+      for (const Index s : shell)
+      {
+        const Index* w = mesh.Tet(s);
+        for (int k = 0; k < 4; ++k)
+          if (w[k] != a && w[k] != b && w[k] != c)
+            if (std::count(w, w + 4, c) == 1)
+              return w[k];
+      }
+      return InvalidIndex;
+    }();
+    return Orient3d(mesh.PointPtr(u[0]), mesh.PointPtr(u[1]), mesh.PointPtr(u[2]),
+             mesh.PointPtr(other)) < 0;
+  }();
+  const int surfaceRef = mesh.triRefs[sc];
+  change.oldTriangles = { sc, sd };
+  for (const Index apex : { a, b })
+  {
+    // The new tet holding c, d and apex gives the face's outward order.
+    for (const auto& w : change.newTets)
+    {
+      int f = -1;
+      bool hasC = false, hasD = false, hasApex = false;
+      for (int k = 0; k < 4; ++k)
+      {
+        hasC = hasC || w[k] == c;
+        hasD = hasD || w[k] == d;
+        hasApex = hasApex || w[k] == apex;
+        if (w[k] != c && w[k] != d && w[k] != apex)
+          f = k;
+      }
+      if (!hasC || !hasD || !hasApex)
+        continue;
+      std::array<Index, 3> tri{ w[TetMesh::FaceVertex(f, 0)], w[TetMesh::FaceVertex(f, 1)],
+        w[TetMesh::FaceVertex(f, 2)] };
+      if (!outward)
+        std::swap(tri[1], tri[2]);
+      change.newTriangles.push_back(tri);
+      change.newTriangleRefs.push_back(surfaceRef);
+      break;
+    }
+  }
+  if (change.newTriangles.size() != 2)
+    return false;
+  return state.Apply(change);
+}
+
+bool SwapFace(RemeshState& state, Index t, int f)
+{
+  TetMesh& mesh = state.Mesh;
+  const Index code = mesh.tetNeighbors[4 * t + f];
+  if (code == InvalidIndex)
+    return false;
+  const Index u = code / 4;
+  const Index* v = mesh.Tet(t);
+  const Index x = v[TetMesh::FaceVertex(f, 0)], y = v[TetMesh::FaceVertex(f, 1)],
+              z = v[TetMesh::FaceVertex(f, 2)];
+  if (mesh.tetRefs[t] != mesh.tetRefs[u] || state.TriangleOn(x, y, z) != InvalidIndex)
+    return false;
+  const Index p = v[f], q = mesh.Tet(u)[code % 4];
+  const double oldWorst = std::min(state.Quality(v), state.Quality(mesh.Tet(u)));
+  // (x, y, z) faces out of t towards q: the new tets turn around pq.
+  const std::array<Index, 4> w[3] = { { x, y, p, q }, { y, z, p, q }, { z, x, p, q } };
+  double newWorst = 2.0;
+  for (const auto& n : w)
+  {
+    if (!state.Positive(n[0], n[1], n[2], n[3]))
+      return false;
+    newWorst = std::min(newWorst, state.Quality(n.data()));
+  }
+  if (!(newWorst > oldWorst + Gain))
+    return false;
+  LocalChange& change = state.Change;
+  change.Clear();
+  change.oldTets = { t, u };
+  for (const auto& n : w)
+  {
+    change.newTets.push_back(n);
+    change.newTetRefs.push_back(mesh.tetRefs[t]);
+  }
+  return state.Apply(change);
+}
+} // namespace
+
+std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
+{
+  TetMesh& mesh = state.Mesh;
+  std::int64_t applied = 0;
+  RingTriangulation solver;
+  const Index capacity = mesh.TetCapacity();
+  for (Index t = 0; t < capacity; ++t)
+  {
+    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.Quality(mesh.Tet(t)) >= qualityBelow)
+      continue;
+    bool done = false;
+    for (int e = 0; e < 6 && !done; ++e)
+    {
+      const Index* v = mesh.Tet(t);
+      done = SwapEdge(state, solver, v[TetEdges[e][0]], v[TetEdges[e][1]], t);
+      if (!done && state.Options.swapSurface)
+      {
+        v = mesh.Tet(t);
+        done = SwapSurfaceEdge(state, solver, v[TetEdges[e][0]], v[TetEdges[e][1]], t);
+      }
+    }
+    for (int f = 0; f < 4 && !done; ++f)
+      done = SwapFace(state, t, f);
+    if (done)
+    {
+      ++state.Counts.swaps;
+      ++applied;
+    }
+  }
+  return applied;
+}
+} // namespace paraadapt

@@ -1,0 +1,367 @@
+#include "RemeshState.h"
+
+#include "Interface.h"
+#include "Metric.h"
+#include "Predicates.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace paraadapt
+{
+RemeshState::RemeshState(TetMesh& mesh, const RemeshOptions& options)
+  : Mesh(mesh)
+  , Options(options)
+  , Cavity(CavityOptions{ options.maxCavityTets })
+{
+}
+
+std::uint32_t RemeshState::NextTetStamp()
+{
+  const std::size_t capacity = static_cast<std::size_t>(this->Mesh.TetCapacity());
+  if (this->TetMark.size() < capacity)
+    this->TetMark.resize(capacity + capacity / 2 + 64, 0);
+  if (++this->TetStamp == 0)
+  {
+    std::fill(this->TetMark.begin(), this->TetMark.end(), 0u);
+    this->TetStamp = 1;
+  }
+  return this->TetStamp;
+}
+
+std::uint32_t RemeshState::NextPointStamp()
+{
+  const std::size_t np = static_cast<std::size_t>(this->Mesh.NumberOfPoints());
+  if (this->PointMark.size() < np)
+    this->PointMark.resize(np + np / 2 + 64, 0);
+  if (++this->PointStamp == 0)
+  {
+    std::fill(this->PointMark.begin(), this->PointMark.end(), 0u);
+    this->PointStamp = 1;
+  }
+  return this->PointStamp;
+}
+
+void RemeshState::GrowPointMarks()
+{
+  const std::size_t np = static_cast<std::size_t>(this->Mesh.NumberOfPoints());
+  if (this->PointMark.size() < np)
+    this->PointMark.resize(np + np / 2 + 64, 0);
+}
+
+double RemeshState::Length(Index a, Index b) const
+{
+  return EdgeLength(
+    this->Mesh.PointPtr(a), this->Mesh.PointPtr(b), this->MetricRef(a), this->MetricRef(b));
+}
+
+double RemeshState::Quality(const Index* v) const
+{
+  const double* p[4] = { this->Mesh.PointPtr(v[0]), this->Mesh.PointPtr(v[1]),
+    this->Mesh.PointPtr(v[2]), this->Mesh.PointPtr(v[3]) };
+  const SymTensor* m[4] = { &this->MetricRef(v[0]), &this->MetricRef(v[1]),
+    &this->MetricRef(v[2]), &this->MetricRef(v[3]) };
+  return MeanRatioQuality(p, m);
+}
+
+bool RemeshState::Positive(Index a, Index b, Index c, Index d) const
+{
+  return Orient3d(this->Mesh.PointPtr(a), this->Mesh.PointPtr(b), this->Mesh.PointPtr(c),
+           this->Mesh.PointPtr(d)) > 0;
+}
+
+bool RemeshState::TetIsActive(Index t) const
+{
+  const Index* v = this->Mesh.Tet(t);
+  return this->IsActive(v[0]) || this->IsActive(v[1]) || this->IsActive(v[2]) ||
+    this->IsActive(v[3]);
+}
+
+bool RemeshState::Ball(Index p, std::vector<Index>& tets, std::size_t limit)
+{
+  tets.clear();
+  const Index t0 = this->PointTet[p];
+  if (t0 == InvalidIndex || !this->Mesh.IsTetAlive(t0))
+    return false;
+  const Index* v0 = this->Mesh.Tet(t0);
+  if (v0[0] != p && v0[1] != p && v0[2] != p && v0[3] != p)
+    return false;
+  const std::uint32_t mark = this->NextTetStamp();
+  this->TetMark[t0] = mark;
+  tets.push_back(t0);
+  for (std::size_t i = 0; i < tets.size(); ++i)
+  {
+    const Index t = tets[i];
+    const Index* v = this->Mesh.Tet(t);
+    for (int f = 0; f < 4; ++f)
+    {
+      if (v[f] == p)
+        continue; // the face opposite p does not hold p
+      const Index n = this->Mesh.NeighborTet(t, f);
+      if (n == InvalidIndex || this->TetMark[n] == mark)
+        continue;
+      this->TetMark[n] = mark;
+      tets.push_back(n);
+      if (tets.size() > limit)
+        return false;
+    }
+  }
+  return true;
+}
+
+bool RemeshState::Shell(Index a, Index b, Index t, std::vector<Index>& tets,
+  std::vector<Index>& ring, bool& closed, std::size_t limit)
+{
+  tets.clear();
+  ring.clear();
+  closed = false;
+  const Index* v = this->Mesh.Tet(t);
+  Index others[2];
+  int k = 0;
+  for (int i = 0; i < 4; ++i)
+    if (v[i] != a && v[i] != b && k < 2)
+      others[k++] = v[i];
+  if (k != 2)
+    return false;
+  // Turn one way: from tet (.., prev, last) cross the face opposite prev.
+  auto turn = [&](Index start, Index prev, Index last, std::vector<Index>& outTets,
+                std::vector<Index>& outRing) -> int {
+    Index cur = start;
+    for (;;)
+    {
+      const Index* w = this->Mesh.Tet(cur);
+      int f = 0;
+      while (f < 4 && w[f] != prev)
+        ++f;
+      if (f == 4)
+        return -1;
+      const Index next = this->Mesh.NeighborTet(cur, f);
+      if (next == InvalidIndex)
+        return 0; // open
+      if (next == t)
+        return 1; // closed
+      const Index* x = this->Mesh.Tet(next);
+      Index fresh = InvalidIndex;
+      for (int i = 0; i < 4; ++i)
+        if (x[i] != a && x[i] != b && x[i] != last)
+          fresh = x[i];
+      outTets.push_back(next);
+      outRing.push_back(fresh);
+      if (outTets.size() > limit)
+        return -1;
+      prev = last;
+      last = fresh;
+      cur = next;
+    }
+  };
+  tets.push_back(t);
+  ring.push_back(others[0]);
+  ring.push_back(others[1]);
+  const int forward = turn(t, others[0], others[1], tets, ring);
+  if (forward < 0)
+    return false;
+  if (forward == 1)
+  {
+    closed = true;
+    ring.pop_back(); // the walk came back to ring[0]
+    return ring.size() == tets.size();
+  }
+  // Open: collect the other side from t, then put it in front, reversed.
+  std::vector<Index>& backTets = this->ShellBackTets;
+  std::vector<Index>& backRing = this->ShellBackRing;
+  backTets.clear();
+  backRing.clear();
+  if (turn(t, others[1], others[0], backTets, backRing) != 0)
+    return false;
+  tets.insert(tets.begin(), backTets.rbegin(), backTets.rend());
+  ring.insert(ring.begin(), backRing.rbegin(), backRing.rend());
+  return ring.size() == tets.size() + 1;
+}
+
+bool RemeshState::EdgeOnTriangle(
+  Index a, Index b, const std::vector<Index>& shell, bool* constrained)
+{
+  bool found = false;
+  if (constrained)
+    *constrained = false;
+  for (const Index t : shell)
+  {
+    const Index* v = this->Mesh.Tet(t);
+    for (int f = 0; f < 4; ++f)
+    {
+      if (v[f] == a || v[f] == b)
+        continue;
+      const Index s = this->TriangleOn(v[TetMesh::FaceVertex(f, 0)],
+        v[TetMesh::FaceVertex(f, 1)], v[TetMesh::FaceVertex(f, 2)]);
+      if (s == InvalidIndex)
+        continue;
+      found = true;
+      if (constrained && this->Mesh.triRefs[s] == ConstrainedFaceRef)
+        *constrained = true;
+    }
+  }
+  return found;
+}
+
+void RemeshState::Touch(Index p)
+{
+  this->TouchedPass[p] = this->Pass;
+}
+
+void RemeshState::NotePoint(Index p, PointKind kind, Index hint)
+{
+  const std::size_t need = static_cast<std::size_t>(p) + 1;
+  if (this->PointTet.size() < need)
+  {
+    const std::size_t grown = need + need / 2 + 64;
+    this->PointTet.resize(grown, InvalidIndex);
+    this->BackgroundHint.resize(grown, 0);
+    this->TouchedPass.resize(grown, 0);
+  }
+  this->Features.SetKind(p, kind);
+  this->BackgroundHint[p] = hint;
+  this->TouchedPass[p] = this->Pass;
+}
+
+void RemeshState::NoteNewTets(const std::vector<Index>& tets)
+{
+  for (const Index t : tets)
+  {
+    const Index* v = this->Mesh.Tet(t);
+    for (int k = 0; k < 4; ++k)
+    {
+      this->PointTet[v[k]] = t;
+      this->TouchedPass[v[k]] = this->Pass;
+    }
+  }
+}
+
+bool RemeshState::Apply(LocalChange& change)
+{
+  TetMesh& mesh = this->Mesh;
+  const std::uint32_t hole = this->NextTetStamp();
+  for (const Index t : change.oldTets)
+    this->TetMark[t] = hole;
+  this->Faces.clear();
+  auto record = [this](Index x, Index y, Index z, int kind, Index code) {
+    SortThree(x, y, z);
+    this->Faces.push_back({ x, y, z, kind, code });
+  };
+  for (const Index t : change.oldTets)
+  {
+    const Index* v = mesh.Tet(t);
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = mesh.tetNeighbors[4 * t + f];
+      if (n != InvalidIndex && this->TetMark[n / 4] == hole)
+        continue;
+      record(v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
+        v[TetMesh::FaceVertex(f, 2)], 0, n);
+    }
+  }
+  for (std::size_t i = 0; i < change.newTets.size(); ++i)
+  {
+    const Index* v = change.newTets[i].data();
+    for (int g = 0; g < 4; ++g)
+      record(v[TetMesh::FaceVertex(g, 0)], v[TetMesh::FaceVertex(g, 1)],
+        v[TetMesh::FaceVertex(g, 2)], 1, static_cast<Index>(4 * i + g));
+  }
+  std::sort(this->Faces.begin(), this->Faces.end(), [](const FaceRecord& x, const FaceRecord& y) {
+    if (x.a != y.a)
+      return x.a < y.a;
+    if (x.b != y.b)
+      return x.b < y.b;
+    if (x.c != y.c)
+      return x.c < y.c;
+    return x.kind < y.kind;
+  });
+  this->SortedNewTriangles.clear();
+  for (auto tri : change.newTriangles)
+  {
+    SortThree(tri[0], tri[1], tri[2]);
+    this->SortedNewTriangles.push_back(tri);
+  }
+  std::sort(this->SortedNewTriangles.begin(), this->SortedNewTriangles.end());
+  auto carriesTriangle = [&](const FaceRecord& r) {
+    const std::array<Index, 3> key{ r.a, r.b, r.c };
+    if (std::binary_search(this->SortedNewTriangles.begin(), this->SortedNewTriangles.end(), key))
+      return true;
+    const Index s = this->TriangleOn(r.a, r.b, r.c);
+    return s != InvalidIndex &&
+      std::find(change.oldTriangles.begin(), change.oldTriangles.end(), s) ==
+      change.oldTriangles.end();
+  };
+  // Links of the new faces: 4 i + g -> code (4 t + f outside, or a new face
+  // encoded as -(4 j + h) - 2, or InvalidIndex).
+  this->Links.assign(4 * change.newTets.size(), InvalidIndex);
+  for (std::size_t i = 0; i < this->Faces.size();)
+  {
+    std::size_t j = i;
+    const FaceRecord& r = this->Faces[i];
+    while (j < this->Faces.size() && this->Faces[j].a == r.a && this->Faces[j].b == r.b &&
+      this->Faces[j].c == r.c)
+      ++j;
+    const std::size_t run = j - i;
+    if (run == 1)
+    {
+      if (r.kind == 0 && r.code != InvalidIndex)
+        return false; // the outside would face nothing
+      if (r.kind == 1 && !carriesTriangle(r))
+        return false; // a new face on no tet and no triangle: not closed
+    }
+    else if (run == 2)
+    {
+      const FaceRecord& s = this->Faces[i + 1];
+      if (r.kind == 0 && s.kind == 1)
+        this->Links[s.code] = r.code;
+      else if (r.kind == 1 && s.kind == 1)
+      {
+        this->Links[r.code] = -s.code - 2;
+        this->Links[s.code] = -r.code - 2;
+      }
+      else
+        return false;
+    }
+    else
+      return false; // three faces on one triangle
+    i = j;
+  }
+  // Commit.
+  for (const Index s : change.oldTriangles)
+    this->Cavity.RemoveTriangle(mesh, s);
+  for (std::size_t i = 0; i < change.newTriangles.size(); ++i)
+  {
+    const auto& tri = change.newTriangles[i];
+    this->Cavity.AddTriangle(mesh, tri[0], tri[1], tri[2], change.newTriangleRefs[i]);
+  }
+  for (const Index t : change.oldTets)
+    mesh.RemoveTet(t);
+  this->Created.resize(change.newTets.size());
+  for (std::size_t i = 0; i < change.newTets.size(); ++i)
+  {
+    const auto& v = change.newTets[i];
+    this->Created[i] = mesh.AddTet(v[0], v[1], v[2], v[3], change.newTetRefs[i]);
+  }
+  for (std::size_t i = 0; i < change.newTets.size(); ++i)
+  {
+    const Index t = this->Created[i];
+    for (int g = 0; g < 4; ++g)
+    {
+      const Index link = this->Links[4 * i + g];
+      if (link <= -2)
+      {
+        const Index other = -link - 2;
+        mesh.tetNeighbors[4 * t + g] = 4 * this->Created[other / 4] + other % 4;
+      }
+      else
+      {
+        mesh.tetNeighbors[4 * t + g] = link;
+        if (link != InvalidIndex)
+          mesh.tetNeighbors[link] = 4 * t + g;
+      }
+    }
+  }
+  this->NoteNewTets(this->Created);
+  return true;
+}
+} // namespace paraadapt

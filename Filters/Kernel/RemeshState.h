@@ -1,0 +1,131 @@
+// The remesher's working state, shared by its operators (split, collapse,
+// swap, smoothing): the mesh with its cavity operator, the surface features,
+// the background metric, one tet per point, and the atomic local change
+// through which every operator edits the mesh.
+#ifndef paraadapt_RemeshState_h
+#define paraadapt_RemeshState_h
+
+#include "BackgroundMetric.h"
+#include "Cavity.h"
+#include "Remesher.h"
+#include "SurfaceFeatures.h"
+#include "TetMesh.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace paraadapt
+{
+/// A local replacement: old tets and triangles out, new ones in. Apply
+/// checks that the new tets fit the hole exactly (every new face meets one
+/// other new face, or the outside across a face of the hole, or a triangle)
+/// before anything changes, so a refusal leaves the mesh untouched.
+struct LocalChange
+{
+  std::vector<Index> oldTets;
+  std::vector<std::array<Index, 4>> newTets;
+  std::vector<int> newTetRefs;
+  std::vector<Index> oldTriangles;
+  std::vector<std::array<Index, 3>> newTriangles;
+  std::vector<int> newTriangleRefs;
+  void Clear()
+  {
+    oldTets.clear();
+    newTets.clear();
+    newTetRefs.clear();
+    oldTriangles.clear();
+    newTriangles.clear();
+    newTriangleRefs.clear();
+  }
+};
+
+class RemeshState
+{
+public:
+  RemeshState(TetMesh& mesh, const RemeshOptions& options);
+
+  TetMesh& Mesh;
+  const RemeshOptions& Options;
+  CavityOperator Cavity;
+  SurfaceFeatures Features;
+  BackgroundMetric Background;
+  std::vector<Index> PointTet;       // a live tet holding each point
+  std::vector<Index> BackgroundHint; // a background tet near each point
+  std::vector<int> TouchedPass;      // last pass that changed each point's ball
+  int Pass = 1;
+  RemeshPassCounts Counts;
+
+  // ---- queries ----
+  double Length(Index a, Index b) const;
+  double Quality(const Index* v) const;
+  double Quality(Index a, Index b, Index c, Index d) const
+  {
+    const Index v[4] = { a, b, c, d };
+    return this->Quality(v);
+  }
+  bool Positive(Index a, Index b, Index c, Index d) const;
+  const SymTensor& MetricRef(Index p) const
+  {
+    return *reinterpret_cast<const SymTensor*>(this->Mesh.metric.data() + 6 * std::size_t(p));
+  }
+  Index TriangleOn(Index a, Index b, Index c) { return this->Cavity.Triangles().Find(a, b, c); }
+  bool IsActive(Index p) const { return this->TouchedPass[p] >= this->Pass - 1; }
+  bool TetIsActive(Index t) const;
+
+  /// The tets holding p (through faces holding p), from PointTet. False if
+  /// PointTet is stale (it never is after Apply) or the ball exceeds `limit`.
+  bool Ball(Index p, std::vector<Index>& tets, std::size_t limit = 4096);
+  /// The tets holding the edge ab in turning order, starting at `t`, with
+  /// `ring` the vertices other than a, b: tet i holds ring[i] and ring[i+1]
+  /// (cyclically when the shell is closed). `closed` is false when the turn
+  /// meets the boundary (then the walk is restarted from the other side so
+  /// that the list is still in order).
+  bool Shell(Index a, Index b, Index t, std::vector<Index>& tets, std::vector<Index>& ring,
+    bool& closed, std::size_t limit = 64);
+  /// Whether a surface triangle contains the edge ab, looking at the shell's faces.
+  bool EdgeOnTriangle(Index a, Index b, const std::vector<Index>& shell, bool* constrained);
+
+  // ---- edits ----
+  bool Apply(LocalChange& change);
+  /// The tets Apply (or NoteNewTets) created last.
+  std::vector<Index> Created;
+  /// After a cavity operation done by CavityOperator (volume insertion).
+  void NoteNewTets(const std::vector<Index>& tets);
+  /// Marks the points of new tets as changed in this pass.
+  void Touch(Index p);
+  /// A new point: grows the per-point arrays.
+  void NotePoint(Index p, PointKind kind, Index hint);
+  /// Scratch reused by the operators.
+  LocalChange Change;
+  std::vector<Index> TetsA, TetsB, RingA, PointsA;
+  std::vector<std::uint32_t> PointMark;
+  std::uint32_t PointStamp = 0;
+  std::uint32_t NextPointStamp();
+  /// Grows PointMark to the point count without starting a new stamp.
+  void GrowPointMarks();
+
+private:
+  std::vector<std::uint32_t> TetMark;
+  std::uint32_t TetStamp = 0;
+  std::uint32_t NextTetStamp();
+  struct FaceRecord
+  {
+    Index a, b, c;
+    int kind; // 0 outer face of the hole, 1 new face
+    Index code;
+  };
+  std::vector<FaceRecord> Faces;
+  std::vector<Index> ShellBackTets, ShellBackRing;
+  std::vector<Index> Links;
+  std::vector<std::array<Index, 3>> SortedNewTriangles;
+};
+
+// ---- the operators (one file each), each returning the number applied ----
+std::int64_t SplitLongEdges(RemeshState& state);
+std::int64_t CollapseShortEdges(RemeshState& state);
+std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow);
+std::int64_t SmoothPoints(RemeshState& state);
+} // namespace paraadapt
+
+#endif

@@ -1,0 +1,143 @@
+// The UGAWG adaptation loop on the kernel's remesher: evaluate an analytic
+// metric at the vertices, remesh, repeat; one line of figures per
+// adaptation, then the benchmark report of the last mesh.
+//
+//   BenchRemesh <cube-linear|polar-1|polar-2> <input.mesh> [adaptations=6]
+//               [complexity=0 (unscaled)] [output.meshb]
+#include "AnalyticMetric.h"
+#include "ConformityReport.h"
+#include "MeditIO.h"
+#include "Remesher.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <sys/resource.h>
+
+using namespace paraadapt;
+
+namespace
+{
+double PeakMegabytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 3)
+  {
+    std::cerr << "usage: " << argv[0]
+              << " <cube-linear|polar-1|polar-2> <input.mesh> [adaptations] [complexity] [out]\n";
+    return 2;
+  }
+  AnalyticMetricKind kind;
+  if (!ParseAnalyticMetricName(argv[1], kind))
+  {
+    std::cerr << "unknown metric " << argv[1] << "\n";
+    return 2;
+  }
+  const int adaptations = argc > 3 ? std::atoi(argv[3]) : 6;
+  const double complexity = argc > 4 ? std::atof(argv[4]) : 0.0;
+  const double scale = complexity > 0 ? ComplexityScaleFactor(kind, complexity) : 1.0;
+  TetMesh mesh;
+  std::string error;
+  if (!ReadMeditMesh(argv[2], mesh, error))
+  {
+    std::cerr << error << "\n";
+    return 1;
+  }
+  RemeshOptions options;
+  options.verbosity = std::getenv("PARAADAPT_VERBOSE") ? std::atoi(std::getenv("PARAADAPT_VERBOSE")) : 0;
+  options.log = &std::cout;
+  // Option overrides for experiments: PARAADAPT_REMESH="name=value,...".
+  if (const char* overrides = std::getenv("PARAADAPT_REMESH"))
+  {
+    std::string list = overrides;
+    std::size_t start = 0;
+    while (start < list.size())
+    {
+      const std::size_t end = std::min(list.find(',', start), list.size());
+      const std::string item = list.substr(start, end - start);
+      const std::size_t eq = item.find('=');
+      const std::string name = item.substr(0, eq);
+      const double value = eq == std::string::npos ? 1.0 : std::atof(item.c_str() + eq + 1);
+      if (name == "insertionDistance")
+        options.insertionDistance = value;
+      else if (name == "insertionQuality")
+        options.insertionQuality = value;
+      else if (name == "delaunay")
+        options.delaunayInsertion = value != 0;
+      else if (name == "passes")
+        options.passes = static_cast<int>(value);
+      else if (name == "swap")
+        options.swap = value != 0;
+      else if (name == "smooth")
+        options.smooth = value != 0;
+      else if (name == "collapse")
+        options.collapse = value != 0;
+      else if (name == "collapseQuality")
+        options.collapseQuality = value;
+      else if (name == "collapseQualityRatio")
+        options.collapseQualityRatio = value;
+      else if (name == "swapQuality")
+        options.swapQuality = value;
+      else if (name == "swapSurface")
+        options.swapSurface = value != 0;
+      else if (name == "maxCavityTets")
+        options.maxCavityTets = static_cast<int>(value);
+      else
+      {
+        std::cerr << "unknown option " << name << "\n";
+        return 2;
+      }
+      start = end + 1;
+    }
+  }
+  std::printf("%4s %10s %10s %9s %9s %8s %8s %10s %8s\n", "adap", "tets in", "tets out",
+    "seconds", "tets/s", "unit %", "min q", "len range", "peak MB");
+  ConformityReport report;
+  for (int i = 1; i <= adaptations; ++i)
+  {
+    mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
+    for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+    {
+      SymTensor m = EvaluateAnalyticMetric(kind, mesh.PointPtr(p));
+      for (double& c : m)
+        c *= scale;
+      std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
+    }
+    const RemeshResult result = Remesh(mesh, options);
+    if (!result.ok)
+    {
+      std::cerr << "remesh failed: " << result.error << "\n";
+      return 1;
+    }
+    for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+    {
+      SymTensor m = EvaluateAnalyticMetric(kind, mesh.PointPtr(p));
+      for (double& c : m)
+        c *= scale;
+      std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
+    }
+    report = EvaluateConformity(mesh, nullptr, nullptr);
+    char range[32];
+    std::snprintf(range, sizeof(range), "%.2f-%.2f", report.lengthMin, report.lengthMax);
+    std::printf("%4d %10d %10d %9.3f %9.0f %8.2f %8.3f %10s %8.0f %s\n", i, result.inputTets,
+      result.outputTets, result.seconds, result.outputTets / result.seconds,
+      100.0 * report.lengthUnit / std::max<std::int64_t>(report.edges, 1), report.qualityMin,
+      range, PeakMegabytes(), report.IsValid() ? "valid" : "INVALID");
+    std::fflush(stdout);
+  }
+  std::cout << report.Format();
+  if (argc > 5 && !WriteMeditMesh(argv[5], mesh, error))
+  {
+    std::cerr << error << "\n";
+    return 1;
+  }
+  return report.IsValid() ? 0 : 1;
+}

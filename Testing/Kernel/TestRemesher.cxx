@@ -1,0 +1,261 @@
+// The remesher: valid conforming output on every case, unit edges on a
+// simple metric, boundary and constrained faces preserved, degenerate and bad
+// input, abort.
+#include "ConformityReport.h"
+#include "Interface.h"
+#include "KernelTestUtilities.h"
+#include "MeshFixtures.h"
+#include "Metric.h"
+#include "Remesher.h"
+#include "TetMesh.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <set>
+
+using namespace paraadapt;
+using paraadapt_test::SetAnalyticMetric;
+
+namespace
+{
+void SetUniformMetric(TetMesh& mesh, double h)
+{
+  const SymTensor m = IsotropicMetric(h);
+  mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+    std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
+}
+
+double TotalVolume(const TetMesh& mesh)
+{
+  double v = 0.0;
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    if (mesh.IsTetAlive(t))
+    {
+      const Index* w = mesh.Tet(t);
+      v += TetVolume(mesh.PointPtr(w[0]), mesh.PointPtr(w[1]), mesh.PointPtr(w[2]), mesh.PointPtr(w[3]));
+    }
+  return v;
+}
+
+/// Every surface triangle of the unit cube lies on one face plane, with the
+/// reference of that face (MakeCubeMesh: 1..6 for x=0, x=1, y=0, ...).
+void ExpectCubeSurface(const TetMesh& mesh)
+{
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+  {
+    if (!mesh.IsTriangleAlive(s) || mesh.triRefs[s] == ConstrainedFaceRef)
+      continue;
+    const int ref = mesh.triRefs[s];
+    ASSERT_GE(ref, 1);
+    const int axis = (ref - 1) / 2;
+    const double plane = (ref - 1) % 2;
+    for (int k = 0; k < 3; ++k)
+      ASSERT_EQ(mesh.PointPtr(mesh.Triangle(s)[k])[axis], plane) << "triangle " << s;
+  }
+}
+
+std::set<std::array<double, 9>> ConstrainedTriangles(const TetMesh& mesh)
+{
+  std::set<std::array<double, 9>> out;
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+  {
+    if (!mesh.IsTriangleAlive(s) || mesh.triRefs[s] != ConstrainedFaceRef)
+      continue;
+    std::array<std::array<double, 3>, 3> v;
+    for (int k = 0; k < 3; ++k)
+      v[k] = mesh.Point(mesh.Triangle(s)[k]);
+    std::sort(v.begin(), v.end());
+    out.insert({ v[0][0], v[0][1], v[0][2], v[1][0], v[1][1], v[1][2], v[2][0], v[2][1], v[2][2] });
+  }
+  return out;
+}
+
+ConformityReport Report(const TetMesh& mesh)
+{
+  return EvaluateConformity(mesh, nullptr, nullptr);
+}
+} // namespace
+
+TEST(Remesher, UniformMetricGivesUnitEdgesAndKeepsTheCube)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  SetUniformMetric(mesh, 0.15);
+  const RemeshResult result = Remesh(mesh);
+  ASSERT_TRUE(result.ok) << result.error;
+  const ConformityReport r = Report(mesh);
+  EXPECT_TRUE(r.IsValid()) << r.Format();
+  EXPECT_GT(mesh.NumberOfTets(), 1500);
+  EXPECT_GT(double(r.lengthUnit) / r.edges, 0.93) << r.Format();
+  EXPECT_GT(r.qualityMin, 0.2) << r.Format();
+  EXPECT_NEAR(TotalVolume(mesh), 1.0, 1e-12);
+  ExpectCubeSurface(mesh);
+  // The 8 corners are still vertices.
+  int corners = 0;
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    const double* x = mesh.PointPtr(p);
+    corners += (x[0] == 0 || x[0] == 1) && (x[1] == 0 || x[1] == 1) && (x[2] == 0 || x[2] == 1);
+  }
+  EXPECT_EQ(corners, 8);
+  ASSERT_FALSE(result.passes.empty());
+  EXPECT_GT(result.passes.front().splits + result.passes.front().surfaceSplits, 0);
+}
+
+TEST(Remesher, AnisotropicMetricStaysValid)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  for (int adaptation = 0; adaptation < 2; ++adaptation)
+  {
+    SetAnalyticMetric(mesh, AnalyticMetricKind::CubeLinear);
+    for (double& c : mesh.metric)
+      c *= 0.25; // a quarter of the complexity: a small, fast case
+    const RemeshResult result = Remesh(mesh);
+    ASSERT_TRUE(result.ok) << result.error;
+    const ConformityReport r = Report(mesh);
+    ASSERT_TRUE(r.IsValid()) << r.Format();
+    EXPECT_NEAR(TotalVolume(mesh), 1.0, 1e-12);
+    ExpectCubeSurface(mesh);
+  }
+}
+
+TEST(Remesher, ConstrainedFacesAreUntouched)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.triRefs[s] == 1)
+      mesh.triRefs[s] = ConstrainedFaceRef; // the face x = 0
+  SetUniformMetric(mesh, 0.12);
+  const auto before = ConstrainedTriangles(mesh);
+  ASSERT_EQ(before.size(), 18u);
+  const RemeshResult result = Remesh(mesh);
+  ASSERT_TRUE(result.ok) << result.error;
+  EXPECT_TRUE(Report(mesh).IsValid());
+  EXPECT_EQ(ConstrainedTriangles(mesh), before);
+  EXPECT_GT(mesh.NumberOfTets(), 1000); // the rest was refined
+}
+
+TEST(Remesher, WholeBoundaryConstrainedStillAdaptsTheVolume)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  for (int& ref : mesh.triRefs)
+    ref = ConstrainedFaceRef;
+  SetUniformMetric(mesh, 0.15);
+  const auto before = ConstrainedTriangles(mesh);
+  const Index tets = mesh.NumberOfTets();
+  ASSERT_TRUE(Remesh(mesh).ok);
+  EXPECT_TRUE(Report(mesh).IsValid());
+  EXPECT_EQ(ConstrainedTriangles(mesh), before);
+  EXPECT_GT(mesh.NumberOfTets(), tets);
+}
+
+TEST(Remesher, FrozenSurfaceKeepsEveryTriangle)
+{
+  TetMesh mesh = MakeCubeMesh(2);
+  SetUniformMetric(mesh, 0.15);
+  const Index triangles = mesh.NumberOfTriangles();
+  RemeshOptions options;
+  options.freezeSurface = true;
+  ASSERT_TRUE(Remesh(mesh, options).ok);
+  EXPECT_TRUE(Report(mesh).IsValid());
+  EXPECT_EQ(mesh.NumberOfTriangles(), triangles);
+}
+
+TEST(Remesher, AMeshThatIsAlreadyAdaptedStaysAlmostTheSame)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  SetUniformMetric(mesh, 0.15);
+  ASSERT_TRUE(Remesh(mesh).ok);
+  const Index tets = mesh.NumberOfTets();
+  SetUniformMetric(mesh, 0.15);
+  const RemeshResult again = Remesh(mesh);
+  ASSERT_TRUE(again.ok);
+  EXPECT_TRUE(Report(mesh).IsValid());
+  EXPECT_NEAR(mesh.NumberOfTets(), tets, 0.1 * tets);
+}
+
+TEST(Remesher, AMetricFarCoarserThanTheMeshCoarsens)
+{
+  TetMesh mesh = MakeCubeMesh(6);
+  SetUniformMetric(mesh, 2.0);
+  const Index tets = mesh.NumberOfTets();
+  ASSERT_TRUE(Remesh(mesh).ok);
+  EXPECT_TRUE(Report(mesh).IsValid()) << Report(mesh).Format();
+  EXPECT_LT(mesh.NumberOfTets(), tets / 4);
+  EXPECT_NEAR(TotalVolume(mesh), 1.0, 1e-12);
+  ExpectCubeSurface(mesh);
+}
+
+TEST(Remesher, OneTetMesh)
+{
+  TetMesh mesh;
+  for (const Point3& x : { Point3{ 0, 0, 0 }, Point3{ 1, 0, 0 }, Point3{ 0, 1, 0 }, Point3{ 0, 0, 1 } })
+    mesh.AddPoint(x);
+  mesh.AddTet(0, 1, 2, 3);
+  SetUniformMetric(mesh, 0.3);
+  const RemeshResult result = Remesh(mesh);
+  ASSERT_TRUE(result.ok) << result.error;
+  const ConformityReport r = Report(mesh);
+  EXPECT_TRUE(r.IsValid()) << r.Format();
+  EXPECT_GT(mesh.NumberOfTets(), 10);
+  EXPECT_NEAR(TotalVolume(mesh), 1.0 / 6.0, 1e-12);
+}
+
+TEST(Remesher, BadInputIsRefusedAndTheMeshIsUntouched)
+{
+  TetMesh mesh = MakeCubeMesh(2);
+  RemeshResult result = Remesh(mesh);
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.error.find("no metric"), std::string::npos) << result.error;
+
+  SetUniformMetric(mesh, 0.2);
+  mesh.metric[6 * 5 + 1] = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Index> tetsBefore = mesh.tetVertices;
+  result = Remesh(mesh);
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.error.find("point 5"), std::string::npos) << result.error;
+  EXPECT_EQ(mesh.tetVertices, tetsBefore);
+
+  SetUniformMetric(mesh, 0.2);
+  mesh.metric[6 * 7 + 0] = -1.0; // not positive definite
+  result = Remesh(mesh);
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.error.find("point 7"), std::string::npos) << result.error;
+
+  SetUniformMetric(mesh, 0.2);
+  std::swap(mesh.tetVertices[4 * 3], mesh.tetVertices[4 * 3 + 1]); // tet 3 inverted
+  result = Remesh(mesh);
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.error.find("tet 3"), std::string::npos) << result.error;
+}
+
+TEST(Remesher, AbortLeavesAValidMesh)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  SetUniformMetric(mesh, 0.1);
+  RemeshOptions options;
+  int calls = 0;
+  options.progress = [&calls](double) { return ++calls < 2; };
+  const RemeshResult result = Remesh(mesh, options);
+  ASSERT_TRUE(result.ok);
+  EXPECT_TRUE(result.aborted);
+  EXPECT_EQ(result.passes.size(), 2u);
+  EXPECT_TRUE(Report(mesh).IsValid());
+}
+
+TEST(Remesher, GradationBoundsTheSizeGrowth)
+{
+  // A fine point in a coarse field: graded, its neighbours get finer.
+  TetMesh mesh = MakeCubeMesh(4);
+  SetUniformMetric(mesh, 1.0);
+  const SymTensor fine = IsotropicMetric(0.01);
+  std::copy(fine.begin(), fine.end(), mesh.metric.begin() + 6 * 62); // the centre (2,2,2)
+  TetMesh graded = mesh;
+  GradeMetric(graded, 1.5);
+  EXPECT_GT(graded.Metric(61)[XX], 10.0 * mesh.Metric(61)[XX]);
+  EXPECT_EQ(graded.Metric(62)[XX], mesh.Metric(62)[XX]);
+}
