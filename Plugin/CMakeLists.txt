@@ -6,4 +6,5 @@ paraview_add_plugin(ParaAdapt
   SERVER_MANAGER_XML
     ParaAdaptMetric.xml
     ParaAdaptMedit.xml
-    ParaAdaptPartition.xml)
+    ParaAdaptPartition.xml
+    ParaAdaptRemesh.xml)

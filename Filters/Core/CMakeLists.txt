@@ -1,5 +1,6 @@
 set(classes
   vtkAnalyticMetricFilter
+  vtkCavityRemeshFilter
   vtkMeditReader
   vtkMeditWriter
   vtkDistributedComponentCorrection

@@ -64,3 +64,10 @@ paraadapt_add_pvbatch_test(Pvbatch.PartitionMethodsImage TestPartitionImages.py
 paraadapt_add_pvbatch_test(Pvbatch.PartitionEmptyRank.2ranks TestPartitionEmptyRank.py
   RANKS 2 ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb")
 set_tests_properties(Pvbatch.PartitionEmptyRank.2ranks PROPERTIES TIMEOUT 120)
+# The remesher in the plugin: two adaptations of the UGAWG cube (cube-linear
+# scaled to complexity 1000) on 1 rank, and on 2 ranks with frozen interfaces.
+foreach(ranks 1 2)
+  paraadapt_add_pvbatch_test(Pvbatch.CavityRemesh.${ranks}ranks TestCavityRemesh.py
+    RANKS ${ranks}
+    ARGS ${plugin} "${data}/cube-linear-00.mesh" cube-linear 1000 85)
+endforeach()

@@ -1,0 +1,220 @@
+#include "vtkCavityRemeshFilter.h"
+
+#include "Interface.h"
+#include "Remesher.h"
+#include "TetMesh.h"
+#include "vtkParaAdaptMeshConverter.h"
+
+#include <vtkCommunicator.h>
+#include <vtkDataObject.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkProbeFilter.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <iostream>
+#include <vector>
+#include <sstream>
+
+vtkStandardNewMacro(vtkCavityRemeshFilter);
+vtkCxxSetObjectMacro(vtkCavityRemeshFilter, Controller, vtkMultiProcessController);
+
+vtkCavityRemeshFilter::vtkCavityRemeshFilter()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+    vtkParaAdaptMeshConverter::MetricArrayName());
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkCavityRemeshFilter::~vtkCavityRemeshFilter()
+{
+  this->SetController(nullptr);
+}
+
+namespace
+{
+/// Interpolates the input's point arrays (but the metric and the global ids,
+/// which the remesher carries) onto the output points.
+void InterpolatePointArrays(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output,
+  const char* metricName)
+{
+  vtkPointData* in = input->GetPointData();
+  bool any = false;
+  for (int i = 0; i < in->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* a = in->GetAbstractArray(i);
+    if (a && a != in->GetGlobalIds() && (!metricName || !a->GetName() || std::string(a->GetName()) != metricName))
+      any = true;
+  }
+  if (!any)
+    return;
+  vtkNew<vtkUnstructuredGrid> points;
+  points->SetPoints(output->GetPoints());
+  vtkNew<vtkProbeFilter> probe;
+  probe->SetInputData(points);
+  probe->SetSourceData(input);
+  probe->SetSnapToCellWithClosestPoint(true);
+  probe->Update();
+  vtkPointData* probed = probe->GetOutput()->GetPointData();
+  for (int i = 0; i < in->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* a = in->GetAbstractArray(i);
+    if (!a || !a->GetName() || a == in->GetGlobalIds() ||
+      (metricName && std::string(a->GetName()) == metricName))
+      continue;
+    if (vtkAbstractArray* b = probed->GetAbstractArray(a->GetName()))
+      output->GetPointData()->AddArray(b);
+  }
+}
+} // namespace
+
+int vtkCavityRemeshFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  paraadapt::TetMesh mesh;
+  paraadapt::RemeshResult result;
+  // A rank without cells has nothing to adapt, but takes part in the
+  // collective steps below.
+  const bool empty = input->GetNumberOfCells() == 0;
+  bool ok = empty || this->AdaptPiece(inputVector, input, ranks, mesh, result);
+  if (ranks > 1)
+  {
+    // Every rank learns whether one failed, so none waits for it below.
+    int local = ok ? 1 : 0, all = 1;
+    this->Controller->AllReduce(&local, &all, 1, vtkCommunicator::MIN_OP);
+    if (!all && ok)
+      vtkErrorMacro("another rank could not remesh its piece");
+    ok = all != 0;
+  }
+  if (!ok)
+    return 0;
+  this->NumberNewPoints(mesh);
+  if (empty)
+  {
+    output->ShallowCopy(input);
+    return 1;
+  }
+  vtkParaAdaptMeshConverter::FromTetMesh(mesh, output);
+  InterpolatePointArrays(input, output, this->GetInputArrayToProcess(0, inputVector)->GetName());
+  vtkNew<vtkStringArray> report;
+  report->SetName("remesh report");
+  for (const auto& pass : result.passes)
+    report->InsertNextValue(paraadapt::FormatPassCounts(pass));
+  std::ostringstream summary;
+  summary << result.inputTets << " tets in, " << result.outputTets << " tets out, "
+          << result.seconds << " s" << (result.aborted ? " (aborted)" : "");
+  report->InsertNextValue(summary.str());
+  output->GetFieldData()->AddArray(report);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+bool vtkCavityRemeshFilter::AdaptPiece(vtkInformationVector** inputVector,
+  vtkUnstructuredGrid* input, int ranks, paraadapt::TetMesh& mesh, paraadapt::RemeshResult& result)
+{
+  vtkDataArray* metric = this->GetInputArrayToProcess(0, inputVector);
+  if (!metric)
+  {
+    vtkErrorMacro("no metric point array: set the input array to a 1-, 6- or 9-component point array");
+    return false;
+  }
+  std::string error;
+  vtkParaAdaptMeshConverter::Options convert;
+  convert.deriveBoundaryTriangles = false;
+  convert.requirePositiveTets = true;
+  if (!vtkParaAdaptMeshConverter::ToTetMesh(input, metric, convert, mesh, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  if (mesh.pointGlobalIds.empty())
+  {
+    mesh.pointGlobalIds.resize(mesh.NumberOfPoints());
+    for (paraadapt::Index p = 0; p < mesh.NumberOfPoints(); ++p)
+      mesh.pointGlobalIds[p] = p;
+  }
+  if (ranks > 1 || mesh.NumberOfTriangles() > 0)
+  {
+    // Boundary faces without an input triangle: on every piece of a
+    // distributed mesh they are (also) where this piece meets another, and
+    // with triangles given they are where the user gave no surface: frozen.
+    mesh.BuildAdjacency();
+    mesh.AddMissingBoundaryTriangles(paraadapt::ConstrainedFaceRef);
+  }
+
+  paraadapt::RemeshOptions options;
+  options.hmin = this->Hmin;
+  options.hmax = this->Hmax;
+  options.gradation = this->Gradation;
+  options.ridgeAngle = this->RidgeAngle;
+  options.passes = this->NumberOfPasses;
+  options.insert = this->Insert;
+  options.collapse = this->Collapse;
+  options.swap = this->Swap;
+  options.smooth = this->Smooth;
+  options.freezeSurface = this->FreezeSurface;
+  options.verbosity = this->Verbosity;
+  options.log = &std::cout;
+  options.progress = [this](double fraction) {
+    this->UpdateProgress(0.95 * fraction);
+    return !this->CheckAbort();
+  };
+  result = paraadapt::Remesh(mesh, options);
+  if (!result.ok)
+  {
+    vtkErrorMacro(<< "cannot remesh: " << result.error);
+    return false;
+  }
+  return true;
+}
+
+void vtkCavityRemeshFilter::NumberNewPoints(paraadapt::TetMesh& mesh)
+{
+  // New points have global id -1: give them ids after every id in use, rank
+  // after rank, so that the pieces' ids stay unique and kept points keep theirs.
+  long long top = -1, fresh = 0;
+  for (const paraadapt::GlobalId g : mesh.pointGlobalIds)
+  {
+    top = std::max<long long>(top, g);
+    fresh += g < 0;
+  }
+  long long first = top + 1;
+  const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  if (ranks > 1)
+  {
+    long long globalTop = top;
+    this->Controller->AllReduce(&top, &globalTop, 1, vtkCommunicator::MAX_OP);
+    std::vector<long long> counts(ranks, 0);
+    this->Controller->AllGather(&fresh, counts.data(), 1);
+    first = globalTop + 1;
+    for (int r = 0; r < this->Controller->GetLocalProcessId(); ++r)
+      first += counts[r];
+  }
+  for (paraadapt::GlobalId& g : mesh.pointGlobalIds)
+    if (g < 0)
+      g = first++;
+}
+
+void vtkCavityRemeshFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Hmin: " << this->Hmin << "\n"
+     << indent << "Hmax: " << this->Hmax << "\n"
+     << indent << "Gradation: " << this->Gradation << "\n"
+     << indent << "RidgeAngle: " << this->RidgeAngle << "\n"
+     << indent << "NumberOfPasses: " << this->NumberOfPasses << "\n"
+     << indent << "Insert/Collapse/Swap/Smooth: " << this->Insert << this->Collapse << this->Swap
+     << this->Smooth << "\n"
+     << indent << "FreezeSurface: " << this->FreezeSurface << "\n"
+     << indent << "Verbosity: " << this->Verbosity << "\n";
+}
