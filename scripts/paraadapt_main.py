@@ -5,9 +5,10 @@
 
 Reads a mesh (.mesh/.meshb/.vtu/.pvtu), evaluates the analytic metric at its
 points (or uses the mesh's own `metric` point array with --metric none), spreads
-it over the ranks, computes its conformity report, writes the result as a .pvtu
-and prints the report. Later issues add the parallel adaptation itself; this
-command line stays.
+it over the ranks, optionally adapts it (--adapt N: N rounds of Cavity Remesh,
+each rank on its piece), computes its conformity report, writes the result as a
+.pvtu and prints the report. The multi-level parallel loop (issue 5) will take
+over --adapt; this command line stays.
 """
 import argparse
 import os
@@ -25,6 +26,9 @@ def main():
     p.add_argument("--metric", default="cube-linear",
                    help="analytic metric (cube-linear, polar-1, polar-2, uniform) or 'none' to use the input's")
     p.add_argument("--complexity", type=float, default=0.0, help="target complexity of the analytic metric")
+    p.add_argument("--adapt", type=int, default=0,
+                   help="adaptations by Cavity Remesh before the report (each rank adapts its "
+                        "piece, the faces between pieces frozen; the multi-level loop is issue 5)")
     p.add_argument("--output", required=True, help="output .pvtu")
     p.add_argument("--overwrite", action="store_true", help="allow replacing an existing output")
     args = p.parse_args()
@@ -43,6 +47,11 @@ def main():
     mesh = pa.distribute(reader)
     if args.metric != "none":
         mesh = AnalyticMetric(Input=mesh, MetricName=args.metric, Complexity=args.complexity)
+    for _ in range(args.adapt):
+        mesh = CavityRemesh(Input=mesh, Metric=["POINTS", "metric"])
+        if args.metric != "none":
+            # The benchmark's procedure: the analytic metric at the new vertices.
+            mesh = AnalyticMetric(Input=mesh, MetricName=args.metric, Complexity=args.complexity)
     conformity = MetricConformity(Input=mesh, Metric=["POINTS", "metric"])
     conformity.PrintReport = 0
     report, valid = pa.conformity_report(conformity)

@@ -242,9 +242,9 @@ std::int64_t SplitLongEdges(RemeshState& state)
     }
     if (count == 0)
       continue;
-    // Longest first (at most 6: an insertion sort).
+    // Longest first, ties by the later edge (at most 6: an insertion sort).
     for (int i = 1; i < count; ++i)
-      for (int j = i; j > 0 && candidates[j].first > candidates[j - 1].first; --j)
+      for (int j = i; j > 0 && candidates[j] > candidates[j - 1]; --j)
         std::swap(candidates[j], candidates[j - 1]);
     bool done = false;
     Index a = InvalidIndex, b = InvalidIndex;

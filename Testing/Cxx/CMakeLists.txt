@@ -1,6 +1,6 @@
 # GoogleTest of the VTK filters (serial); MPI behaviour is tested by the pvbatch tests.
 add_executable(TestParaAdaptFilters TestFilterBadInput.cxx TestFilterConformity.cxx FilterTestUtilities.cxx
-  TestFilterPartitionBadInput.cxx)
+  TestFilterPartitionBadInput.cxx TestFilterRemesh.cxx)
 target_link_libraries(TestParaAdaptFilters PRIVATE
   ParaAdapt::FiltersCore ParaAdaptKernel GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)

@@ -1,0 +1,126 @@
+// Cavity Remesh as a VTK filter: a valid adapted mesh with the user's point
+// arrays carried over, and clear errors (no output) on bad input.
+#include "FilterTestUtilities.h"
+
+#include "vtkCavityRemeshFilter.h"
+#include "vtkMetricConformityFilter.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using paraadapt_test::MakeCube;
+using paraadapt_test::MessageCapture;
+
+namespace
+{
+/// Runs the filter; returns its errors, the output in `out`.
+std::string Remesh(vtkUnstructuredGrid* grid, vtkSmartPointer<vtkUnstructuredGrid>& out)
+{
+  vtkNew<vtkCavityRemeshFilter> filter;
+  filter->SetController(nullptr);
+  filter->SetInputData(grid);
+  MessageCapture capture(filter);
+  filter->Update();
+  out = filter->GetOutput();
+  return capture.Errors();
+}
+
+/// Scales the cube-linear metric of MakeCube down (a small, fast case).
+void Coarsen(vtkUnstructuredGrid* grid, double factor)
+{
+  vtkDataArray* m = grid->GetPointData()->GetArray("metric");
+  for (vtkIdType i = 0; i < m->GetNumberOfTuples(); ++i)
+    for (int c = 0; c < 6; ++c)
+      m->SetComponent(i, c, m->GetComponent(i, c) * factor);
+}
+} // namespace
+
+TEST(CavityRemesh, AdaptsAndCarriesPointArrays)
+{
+  auto grid = MakeCube(3);
+  Coarsen(grid, 0.25);
+  vtkNew<vtkDoubleArray> field;
+  field->SetName("temperature");
+  field->SetNumberOfTuples(grid->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    grid->GetPoint(i, x);
+    field->SetValue(i, 1.0 + 2.0 * x[0] - x[2]); // linear: interpolated exactly
+  }
+  grid->GetPointData()->AddArray(field);
+  vtkSmartPointer<vtkUnstructuredGrid> out;
+  const std::string errors = Remesh(grid, out);
+  ASSERT_EQ(errors, "");
+  EXPECT_GT(out->GetNumberOfCells(), grid->GetNumberOfCells());
+  vtkDataArray* t = out->GetPointData()->GetArray("temperature");
+  ASSERT_NE(t, nullptr);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    out->GetPoint(i, x);
+    ASSERT_NEAR(t->GetTuple1(i), 1.0 + 2.0 * x[0] - x[2], 1e-9) << "point " << i;
+  }
+  ASSERT_NE(out->GetPointData()->GetArray("metric"), nullptr);
+  ASSERT_NE(out->GetPointData()->GetGlobalIds(), nullptr);
+  auto* report = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("remesh report"));
+  ASSERT_NE(report, nullptr);
+  EXPECT_GE(report->GetNumberOfValues(), 2);
+
+  vtkNew<vtkMetricConformityFilter> conformity;
+  conformity->SetController(nullptr);
+  conformity->PrintReportOff();
+  conformity->SetInputData(out);
+  conformity->Update();
+  vtkFieldData* fd = vtkTable::SafeDownCast(conformity->GetOutputDataObject(1))->GetFieldData();
+  for (const char* name : { "non_positive_tets", "over_shared_faces", "uncovered_faces",
+         "overlapping_faces", "orphan_triangles" })
+    EXPECT_EQ(fd->GetArray(name)->GetTuple1(0), 0) << name;
+}
+
+TEST(CavityRemesh, MissingMetricIsAnError)
+{
+  auto grid = MakeCube(2);
+  grid->GetPointData()->RemoveArray("metric");
+  vtkSmartPointer<vtkUnstructuredGrid> out;
+  const std::string errors = Remesh(grid, out);
+  EXPECT_NE(errors.find("metric"), std::string::npos) << errors;
+  EXPECT_EQ(out->GetNumberOfCells(), 0);
+}
+
+TEST(CavityRemesh, NaNMetricNamesThePoint)
+{
+  auto grid = MakeCube(2);
+  const double bad[6] = { std::numeric_limits<double>::quiet_NaN(), 1, 1, 0, 0, 0 };
+  grid->GetPointData()->GetArray("metric")->SetTuple(4, bad);
+  vtkSmartPointer<vtkUnstructuredGrid> out;
+  const std::string errors = Remesh(grid, out);
+  EXPECT_NE(errors.find("point 4"), std::string::npos) << errors;
+  EXPECT_EQ(out->GetNumberOfCells(), 0);
+}
+
+TEST(CavityRemesh, InvertedTetNamesTheCell)
+{
+  auto grid = MakeCube(2);
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  grid->GetCellPoints(2, n, ids);
+  const vtkIdType swapped[4] = { ids[1], ids[0], ids[2], ids[3] };
+  grid->ReplaceCell(2, 4, swapped);
+  vtkSmartPointer<vtkUnstructuredGrid> out;
+  const std::string errors = Remesh(grid, out);
+  EXPECT_NE(errors.find("2"), std::string::npos) << errors;
+  EXPECT_NE(errors, "");
+  EXPECT_EQ(out->GetNumberOfCells(), 0);
+}
