@@ -30,7 +30,15 @@ bool KindsAllow(RemeshState& state, Index a, Index b, bool edgeOnSurface)
 }
 
 /// Collapses a onto b; false (mesh unchanged) when invalid or worse.
-bool Collapse(RemeshState& state, Index a, Index b)
+/// Whether a collapse is asked because the edge is short (its ball may get
+/// somewhat worse) or to remove a bad tet (its ball must get better).
+enum class CollapseGoal
+{
+  ShortEdge,
+  BadTet
+};
+
+bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = CollapseGoal::ShortEdge)
 {
   TetMesh& mesh = state.Mesh;
   std::vector<Index>& ball = state.TetsA;
@@ -102,12 +110,17 @@ bool Collapse(RemeshState& state, Index a, Index b)
   if (change.newTets.empty())
     return false;
   // Quality: never below the old worst unless still good.
-  if (newWorst < std::min(oldWorst, state.Options.collapseQuality) * state.Options.collapseQualityRatio)
+  if (goal == CollapseGoal::ShortEdge &&
+    newWorst < std::min(oldWorst, state.Options.collapseQuality) * state.Options.collapseQualityRatio)
+    return false;
+  if (goal == CollapseGoal::BadTet && !(newWorst > oldWorst))
     return false;
   // No new edge too long (it would be split again): not above the split
   // length, or, in a mesh still far from unit, not above a's longest edge.
   {
     double longestAtA = state.Options.splitLength;
+    if (goal == CollapseGoal::BadTet)
+      longestAtA *= 1.5; // a bad tet is worth a longer edge
     std::uint32_t seen = state.NextPointStamp();
     for (const Index t : ball)
       for (int k = 0; k < 4; ++k)
@@ -181,6 +194,37 @@ bool Collapse(RemeshState& state, Index a, Index b)
   return true;
 }
 } // namespace
+
+std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow)
+{
+  TetMesh& mesh = state.Mesh;
+  std::int64_t applied = 0;
+  const Index capacity = mesh.TetCapacity();
+  for (Index t = 0; t < capacity; ++t)
+  {
+    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.Quality(mesh.Tet(t)) >= qualityBelow)
+      continue;
+    // Shortest edges first: removing their point changes the least.
+    const Index* v = mesh.Tet(t);
+    std::pair<double, int> edges[6];
+    for (int e = 0; e < 6; ++e)
+      edges[e] = { state.Length(v[TetEdges[e][0]], v[TetEdges[e][1]]), e };
+    for (int i = 1; i < 6; ++i)
+      for (int j = i; j > 0 && edges[j] < edges[j - 1]; --j)
+        std::swap(edges[j], edges[j - 1]);
+    for (const auto& e : edges)
+    {
+      const Index a = v[TetEdges[e.second][0]], b = v[TetEdges[e.second][1]];
+      if (Collapse(state, a, b, CollapseGoal::BadTet) || Collapse(state, b, a, CollapseGoal::BadTet))
+      {
+        ++state.Counts.collapses;
+        ++applied;
+        break;
+      }
+    }
+  }
+  return applied;
+}
 
 std::int64_t CollapseShortEdges(RemeshState& state)
 {

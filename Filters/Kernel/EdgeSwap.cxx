@@ -85,17 +85,12 @@ struct RingTriangulation
   }
 };
 
-bool SwapEdge(RemeshState& state, RingTriangulation& solver, Index a, Index b, Index t)
+/// The best reconnection of the shell of ab without ab, in state.Change,
+/// if it beats the shell's worst quality (the ring closed by its ends).
+bool PlanShellSwap(RemeshState& state, RingTriangulation& solver, Index a, Index b,
+  const std::vector<Index>& shell, const std::vector<Index>& ring)
 {
-  TetMesh& mesh = state.Mesh;
-  std::vector<Index>& shell = state.TetsA;
-  std::vector<Index>& ring = state.RingA;
-  bool closed = false;
-  if (!state.Shell(a, b, t, shell, ring, closed, MaxRing) || !closed || ring.size() < 3 ||
-    ring.size() > static_cast<std::size_t>(MaxRing))
-    return false;
-  if (state.EdgeOnTriangle(a, b, shell, nullptr))
-    return false; // surface and constrained edges are not swapped here
+  const TetMesh& mesh = state.Mesh;
   const int ref = mesh.tetRefs[shell[0]];
   double oldWorst = 2.0;
   for (const Index s : shell)
@@ -112,14 +107,27 @@ bool SwapEdge(RemeshState& state, RingTriangulation& solver, Index a, Index b, I
   solver.b = b;
   solver.ring = ring.data();
   solver.n = static_cast<int>(ring.size());
-  const double q = solver.Solve();
-  if (!(q > oldWorst + Gain))
+  if (!(solver.Solve() > oldWorst + Gain))
     return false;
   LocalChange& change = state.Change;
   change.Clear();
   change.oldTets = shell;
   solver.Emit(0, solver.n - 1, change, ref);
-  return state.Apply(change);
+  return true;
+}
+
+bool SwapEdge(RemeshState& state, RingTriangulation& solver, Index a, Index b, Index t)
+{
+  TetMesh& mesh = state.Mesh;
+  std::vector<Index>& shell = state.TetsA;
+  std::vector<Index>& ring = state.RingA;
+  bool closed = false;
+  if (!state.Shell(a, b, t, shell, ring, closed, MaxRing) || !closed || ring.size() < 3 ||
+    ring.size() > static_cast<std::size_t>(MaxRing))
+    return false;
+  if (state.EdgeOnTriangle(a, b, shell, nullptr))
+    return false; // surface and constrained edges are not swapped here
+  return PlanShellSwap(state, solver, a, b, shell, ring) && state.Apply(state.Change);
 }
 
 /// Swaps the surface edge ab (two coplanar triangles of one reference, no
@@ -163,28 +171,9 @@ bool SwapSurfaceEdge(RemeshState& state, RingTriangulation& solver, Index a, Ind
     if (w[0] == d || w[1] == d || w[2] == d || w[3] == d)
       return false;
   }
-  const int ref = mesh.tetRefs[shell[0]];
-  double oldWorst = 2.0;
-  for (const Index s : shell)
-  {
-    if (mesh.tetRefs[s] != ref)
-      return false;
-    oldWorst = std::min(oldWorst, state.Quality(mesh.Tet(s)));
-  }
-  if (!state.Positive(a, b, ring[0], ring[1]))
-    std::swap(a, b);
-  solver.state = &state;
-  solver.a = a;
-  solver.b = b;
-  solver.ring = ring.data();
-  solver.n = static_cast<int>(ring.size());
-  const double q = solver.Solve();
-  if (!(q > oldWorst + Gain))
+  if (!PlanShellSwap(state, solver, a, b, shell, ring))
     return false;
   LocalChange& change = state.Change;
-  change.Clear();
-  change.oldTets = shell;
-  solver.Emit(0, solver.n - 1, change, ref);
   // The new triangles keep the orientation convention of the old ones: a
   // triangle facing out of its tet stays so.
   const bool outward = [&] {

@@ -124,6 +124,9 @@ private:
 // ---- the operators (one file each), each returning the number applied ----
 std::int64_t SplitLongEdges(RemeshState& state);
 std::int64_t CollapseShortEdges(RemeshState& state);
+/// Collapses an edge of every tet below `qualityBelow` when that raises the
+/// worst quality of the ball (any edge length, new edges up to 1.5 x longer).
+std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow);
 std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow);
 std::int64_t SmoothPoints(RemeshState& state);
 } // namespace paraadapt

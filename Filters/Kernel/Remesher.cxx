@@ -175,6 +175,8 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
       CollapseShortEdges(state);
     if (options.swap)
       SwapEdgesAndFaces(state, options.swapQuality);
+    if (options.collapse && options.badQuality > 0.0)
+      CollapseBadTets(state, options.badQuality);
     if (options.smooth)
       SmoothPoints(state);
     state.Counts.tets = mesh.NumberOfTets();

@@ -56,6 +56,9 @@ struct RemeshOptions
   double collapseQualityRatio = 0.5;
   /// Tets below this quality are candidates for swaps.
   double swapQuality = 1.01; // every tet: the best triangulation wins
+  /// Tets below this quality after the swaps get a collapse of one of their
+  /// edges if it improves their ball (0 = off).
+  double badQuality = 0.5;
   /// Split sweeps per pass (each inserts on the edges still too long).
   int splitSweeps = 8;
 };

@@ -86,6 +86,8 @@ int main(int argc, char** argv)
         options.collapseQualityRatio = value;
       else if (name == "swapQuality")
         options.swapQuality = value;
+      else if (name == "badQuality")
+        options.badQuality = value;
       else if (name == "swapSurface")
         options.swapSurface = value != 0;
       else if (name == "maxCavityTets")
@@ -100,9 +102,8 @@ int main(int argc, char** argv)
   }
   std::printf("%4s %10s %10s %9s %9s %8s %8s %10s %8s\n", "adap", "tets in", "tets out",
     "seconds", "tets/s", "unit %", "min q", "len range", "peak MB");
-  ConformityReport report;
-  for (int i = 1; i <= adaptations; ++i)
-  {
+  // The benchmark's procedure: the analytic metric at the current vertices.
+  auto setMetric = [&]() {
     mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
     for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
     {
@@ -111,19 +112,18 @@ int main(int argc, char** argv)
         c *= scale;
       std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
     }
+  };
+  ConformityReport report;
+  for (int i = 1; i <= adaptations; ++i)
+  {
+    setMetric();
     const RemeshResult result = Remesh(mesh, options);
     if (!result.ok)
     {
       std::cerr << "remesh failed: " << result.error << "\n";
       return 1;
     }
-    for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-    {
-      SymTensor m = EvaluateAnalyticMetric(kind, mesh.PointPtr(p));
-      for (double& c : m)
-        c *= scale;
-      std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
-    }
+    setMetric();
     report = EvaluateConformity(mesh, nullptr, nullptr);
     char range[32];
     std::snprintf(range, sizeof(range), "%.2f-%.2f", report.lengthMin, report.lengthMax);

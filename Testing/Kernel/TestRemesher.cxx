@@ -91,7 +91,7 @@ TEST(Remesher, UniformMetricGivesUnitEdgesAndKeepsTheCube)
   EXPECT_TRUE(r.IsValid()) << r.Format();
   EXPECT_GT(mesh.NumberOfTets(), 1500);
   EXPECT_GT(double(r.lengthUnit) / r.edges, 0.93) << r.Format();
-  EXPECT_GT(r.qualityMin, 0.2) << r.Format();
+  EXPECT_GT(r.qualityMin, 0.3) << r.Format();
   EXPECT_NEAR(TotalVolume(mesh), 1.0, 1e-12);
   ExpectCubeSurface(mesh);
   // The 8 corners are still vertices.

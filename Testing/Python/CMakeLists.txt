@@ -69,5 +69,5 @@ set_tests_properties(Pvbatch.PartitionEmptyRank.2ranks PROPERTIES TIMEOUT 120)
 foreach(ranks 1 2)
   paraadapt_add_pvbatch_test(Pvbatch.CavityRemesh.${ranks}ranks TestCavityRemesh.py
     RANKS ${ranks}
-    ARGS ${plugin} "${data}/cube-linear-00.mesh" cube-linear 1000 85)
+    ARGS ${plugin} "${data}/cube-linear-00.mesh" cube-linear 1000 90)
 endforeach()
