@@ -55,7 +55,7 @@ struct RemeshOptions
   double collapseQuality = 0.4;
   double collapseQualityRatio = 0.5;
   /// Tets below this quality are candidates for swaps.
-  double swapQuality = 1.01; // every tet: the best triangulation wins
+  double swapQuality = 0.8;
   /// Tets below this quality after the swaps get a collapse of one of their
   /// edges if it improves their ball (0 = off).
   double badQuality = 0.5;
