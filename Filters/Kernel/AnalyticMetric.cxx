@@ -244,4 +244,14 @@ double ComplexityScaleFactor(AnalyticMetricKind kind, double targetComplexity)
   }
   return std::pow(targetComplexity / AnalyticComplexity(kind), 2.0 / 3.0);
 }
+void SetAnalyticMetric(TetMesh& mesh, AnalyticMetricKind kind, double scale)
+{
+  mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    const SymTensor m = EvaluateAnalyticMetric(kind, mesh.PointPtr(p));
+    for (int c = 0; c < 6; ++c)
+      mesh.metric[6 * std::size_t(p) + c] = scale * m[c];
+  }
+}
 } // namespace paraadapt

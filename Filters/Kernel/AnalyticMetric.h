@@ -4,6 +4,7 @@
 #ifndef paraadapt_AnalyticMetric_h
 #define paraadapt_AnalyticMetric_h
 
+#include "TetMesh.h"
 #include "Types.h"
 
 #include <string>
@@ -35,6 +36,10 @@ double AnalyticComplexity(AnalyticMetricKind kind);
 /// The s for which s M has complexity `targetComplexity`: (target / C0)^(2/3)
 /// since sqrt(det(s M)) = s^(3/2) sqrt(det M). 1 when target <= 0.
 double ComplexityScaleFactor(AnalyticMetricKind kind, double targetComplexity);
+
+/// Sets mesh.metric to `scale` times the metric of `kind` at every point (the
+/// benchmark's procedure: the analytic metric at the current vertices).
+void SetAnalyticMetric(TetMesh& mesh, AnalyticMetricKind kind, double scale = 1.0);
 } // namespace paraadapt
 
 #endif

@@ -315,12 +315,7 @@ void RunAnisotropic(int n, int parts, int runs, int metisRuns)
   TetMesh mesh = MakeCubeMesh(n);
   HilbertRenumber(mesh);
   mesh.BuildAdjacency();
-  mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
-  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-  {
-    const SymTensor m = EvaluateAnalyticMetric(AnalyticMetricKind::CubeLinear, mesh.PointPtr(p));
-    std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
-  }
+  SetAnalyticMetric(mesh, AnalyticMetricKind::CubeLinear);
   const auto start = Clock::now();
   const std::vector<double> work = ComputeTetWork(mesh, WorkMode::Anisotropic);
   const auto [lo, hi] = std::minmax_element(work.begin(), work.end());

@@ -102,28 +102,17 @@ int main(int argc, char** argv)
   }
   std::printf("%4s %10s %10s %9s %9s %8s %8s %10s %8s\n", "adap", "tets in", "tets out",
     "seconds", "tets/s", "unit %", "min q", "len range", "peak MB");
-  // The benchmark's procedure: the analytic metric at the current vertices.
-  auto setMetric = [&]() {
-    mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
-    for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-    {
-      SymTensor m = EvaluateAnalyticMetric(kind, mesh.PointPtr(p));
-      for (double& c : m)
-        c *= scale;
-      std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
-    }
-  };
   ConformityReport report;
   for (int i = 1; i <= adaptations; ++i)
   {
-    setMetric();
+    SetAnalyticMetric(mesh, kind, scale);
     const RemeshResult result = Remesh(mesh, options);
     if (!result.ok)
     {
       std::cerr << "remesh failed: " << result.error << "\n";
       return 1;
     }
-    setMetric();
+    SetAnalyticMetric(mesh, kind, scale);
     report = EvaluateConformity(mesh, nullptr, nullptr);
     char range[32];
     std::snprintf(range, sizeof(range), "%.2f-%.2f", report.lengthMin, report.lengthMax);

@@ -39,16 +39,6 @@ inline paraadapt::SymTensor Rotated(const Mat3& r, double l0, double l1, double 
   return paraadapt::FromEigen(e);
 }
 
-/// The analytic metric `kind` evaluated at every point of `mesh`.
-inline void SetAnalyticMetric(paraadapt::TetMesh& mesh, paraadapt::AnalyticMetricKind kind)
-{
-  mesh.metric.resize(6 * static_cast<std::size_t>(mesh.NumberOfPoints()));
-  for (paraadapt::Index p = 0; p < mesh.NumberOfPoints(); ++p)
-  {
-    const paraadapt::SymTensor m = paraadapt::EvaluateAnalyticMetric(kind, mesh.PointPtr(p));
-    std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * p);
-  }
-}
 /// The centroid of tet t.
 inline paraadapt::Point3 Centroid(const paraadapt::TetMesh& mesh, paraadapt::Index t)
 {

@@ -36,12 +36,7 @@ TetMesh MakeCube(int n, AnalyticMetricKind kind)
 {
   TetMesh mesh = MakeCubeMesh(n);
   mesh.BuildAdjacency();
-  mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
-  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-  {
-    const SymTensor m = EvaluateAnalyticMetric(kind, mesh.PointPtr(p));
-    std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * p);
-  }
+  SetAnalyticMetric(mesh, kind);
   return mesh;
 }
 

@@ -15,7 +15,7 @@ namespace
 {
 void SetMetric(TetMesh& mesh, AnalyticMetricKind kind)
 {
-  paraadapt_test::SetAnalyticMetric(mesh, kind);
+  paraadapt::SetAnalyticMetric(mesh, kind);
 }
 } // namespace
 

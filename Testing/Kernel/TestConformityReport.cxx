@@ -18,7 +18,7 @@ namespace
 {
 void SetCubeLinearMetric(TetMesh& mesh)
 {
-  paraadapt_test::SetAnalyticMetric(mesh, AnalyticMetricKind::CubeLinear);
+  paraadapt::SetAnalyticMetric(mesh, AnalyticMetricKind::CubeLinear);
 }
 
 /// A piece of `mesh`: the given tets and triangles, with only the points they

@@ -18,7 +18,6 @@
 #include <set>
 
 using namespace paraadapt;
-using paraadapt_test::SetAnalyticMetric;
 
 namespace
 {
@@ -111,9 +110,8 @@ TEST(Remesher, AnisotropicMetricStaysValid)
   TetMesh mesh = MakeCubeMesh(3);
   for (int adaptation = 0; adaptation < 2; ++adaptation)
   {
-    SetAnalyticMetric(mesh, AnalyticMetricKind::CubeLinear);
-    for (double& c : mesh.metric)
-      c *= 0.25; // a quarter of the complexity: a small, fast case
+    // A quarter of the metric (an eighth of the complexity): a small, fast case.
+    SetAnalyticMetric(mesh, AnalyticMetricKind::CubeLinear, 0.25);
     const RemeshResult result = Remesh(mesh);
     ASSERT_TRUE(result.ok) << result.error;
     const ConformityReport r = Report(mesh);
