@@ -77,7 +77,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="Verbosity" command="SetVerbosity" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="3"/>
-        <Documentation>1: print the operation counts of each pass.</Documentation>
+        <Documentation>1: print the operation counts of each pass; 3: also why each refused split was refused.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Mesh Adaptation"/>

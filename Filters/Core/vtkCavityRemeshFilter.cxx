@@ -22,6 +22,7 @@
 #include <iostream>
 #include <vector>
 #include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkCavityRemeshFilter);
 vtkCxxSetObjectMacro(vtkCavityRemeshFilter, Controller, vtkMultiProcessController);
@@ -46,14 +47,15 @@ void InterpolatePointArrays(vtkUnstructuredGrid* input, vtkUnstructuredGrid* out
   const char* metricName)
 {
   vtkPointData* in = input->GetPointData();
-  bool any = false;
+  std::vector<std::string> names;
   for (int i = 0; i < in->GetNumberOfArrays(); ++i)
   {
     vtkAbstractArray* a = in->GetAbstractArray(i);
-    if (a && a != in->GetGlobalIds() && (!metricName || !a->GetName() || std::string(a->GetName()) != metricName))
-      any = true;
+    if (a && a->GetName() && a != in->GetGlobalIds() &&
+      !(metricName && std::string(a->GetName()) == metricName))
+      names.emplace_back(a->GetName());
   }
-  if (!any)
+  if (names.empty())
     return;
   vtkNew<vtkUnstructuredGrid> points;
   points->SetPoints(output->GetPoints());
@@ -63,15 +65,9 @@ void InterpolatePointArrays(vtkUnstructuredGrid* input, vtkUnstructuredGrid* out
   probe->SetSnapToCellWithClosestPoint(true);
   probe->Update();
   vtkPointData* probed = probe->GetOutput()->GetPointData();
-  for (int i = 0; i < in->GetNumberOfArrays(); ++i)
-  {
-    vtkAbstractArray* a = in->GetAbstractArray(i);
-    if (!a || !a->GetName() || a == in->GetGlobalIds() ||
-      (metricName && std::string(a->GetName()) == metricName))
-      continue;
-    if (vtkAbstractArray* b = probed->GetAbstractArray(a->GetName()))
+  for (const std::string& name : names)
+    if (vtkAbstractArray* b = probed->GetAbstractArray(name.c_str()))
       output->GetPointData()->AddArray(b);
-  }
 }
 } // namespace
 

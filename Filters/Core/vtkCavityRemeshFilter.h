@@ -77,7 +77,7 @@ public:
   vtkGetMacro(FreezeSurface, bool);
   ///@}
   ///@{
-  /// 0: quiet; 1: one line per pass on standard output.
+  /// 0: quiet; 1: one line per pass on standard output; 3: also every refused split.
   vtkSetClampMacro(Verbosity, int, 0, 3);
   vtkGetMacro(Verbosity, int);
   ///@}

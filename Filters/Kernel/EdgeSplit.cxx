@@ -117,13 +117,7 @@ bool BisectShell(RemeshState& state, Index a, Index b, Index t, const Point3& p,
       for (Index& x : w)
         if (x == replaced)
           x = q;
-      const bool positive = state.Positive(w[0], w[1], w[2], w[3]);
-      if (!positive && state.Options.verbosity >= 3 && state.Options.log)
-        *state.Options.log << "  tet " << s << " (" << v[0] << " " << v[1] << " " << v[2] << " "
-                           << v[3] << ") a " << a << " b " << b << " q " << q << " orig "
-                           << state.Positive(v[0], v[1], v[2], v[3]) << " shell "
-                           << shell.size() << "\n";
-      valid = valid && positive;
+      valid = valid && state.Positive(w[0], w[1], w[2], w[3]);
       change.newTets.push_back(w);
       change.newTetRefs.push_back(mesh.tetRefs[s]);
     }

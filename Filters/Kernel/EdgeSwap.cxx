@@ -118,7 +118,6 @@ bool PlanShellSwap(RemeshState& state, RingTriangulation& solver, Index a, Index
 
 bool SwapEdge(RemeshState& state, RingTriangulation& solver, Index a, Index b, Index t)
 {
-  TetMesh& mesh = state.Mesh;
   std::vector<Index>& shell = state.TetsA;
   std::vector<Index>& ring = state.RingA;
   bool closed = false;

@@ -16,20 +16,14 @@ namespace paraadapt
 namespace
 {
 /// Removes from d its component along the unit vector n (in the plane) or
-/// keeps only it (along the line); exact zeros on axis-aligned features.
+/// keeps only it (along the line). On a feature along an axis or normal to
+/// one, n has exact zeros and a unit component, so the coordinates that must
+/// not change get an exact zero displacement.
 void Project(double d[3], const double n[3], bool keepAlong)
 {
   const double dn = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
   for (int k = 0; k < 3; ++k)
     d[k] = keepAlong ? dn * n[k] : d[k] - dn * n[k];
-  // A feature along an axis or normal to one: coordinates that must not
-  // change stay bit for bit.
-  for (int k = 0; k < 3; ++k)
-  {
-    const bool axisNormal = std::fabs(n[k]) == 1.0;
-    if (keepAlong ? n[k] == 0.0 : axisNormal)
-      d[k] = 0.0;
-  }
 }
 
 void Normalize(double n[3])
@@ -38,7 +32,6 @@ void Normalize(double n[3])
   if (l > 0)
     for (int k = 0; k < 3; ++k)
       n[k] /= l;
-  // Snap exact axes: a cross product of axis-aligned edges is exact already.
 }
 
 bool Smooth(RemeshState& state, Index p)

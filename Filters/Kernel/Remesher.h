@@ -29,7 +29,7 @@ struct RemeshOptions
   bool swapSurface = true; // also swap edges of planar surface patches
   bool smooth = true;
   bool freezeSurface = false; // surface points and triangles stay as they are
-  int verbosity = 0;          // 1: one line per pass, 2: and per sweep
+  int verbosity = 0;          // 1: one line per pass, 3: and why each refused split was refused
   std::ostream* log = nullptr; // where verbose lines go (none if null)
   /// Called after each pass with the fraction done; returning false aborts
   /// (the mesh is left valid, as after the last finished operation).

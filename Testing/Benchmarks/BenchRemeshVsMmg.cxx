@@ -4,12 +4,13 @@
 // conformity figures with the analytic metric at the output vertices.
 //
 //   BenchRemeshVsMmg <cube-linear|polar-1|polar-2> <complexity, 0 = unscaled>
-//                    <input.mesh> <adaptations> <work dir> [mmg3d]
+//                    <input.mesh | cube:n> <adaptations> <work dir> [mmg3d]
 //
 // Without the mmg3d path (or when it does not exist) only ParaAdapt runs.
 #include "AnalyticMetric.h"
 #include "ConformityReport.h"
 #include "MeditIO.h"
+#include "MeshFixtures.h"
 #include "Remesher.h"
 
 #include <chrono>
@@ -24,23 +25,11 @@ using namespace paraadapt;
 
 namespace
 {
-void SetMetric(TetMesh& mesh, AnalyticMetricKind kind, double scale)
-{
-  mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
-  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-  {
-    SymTensor m = EvaluateAnalyticMetric(kind, mesh.PointPtr(p));
-    for (double& c : m)
-      c *= scale;
-    std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
-  }
-}
-
 void PrintRow(const char* code, int adaptation, const TetMesh& mesh, double seconds,
   double peakMB, AnalyticMetricKind kind, double scale)
 {
   TetMesh measured = mesh;
-  SetMetric(measured, kind, scale);
+  SetAnalyticMetric(measured, kind, scale);
   const ConformityReport r = EvaluateConformity(measured, nullptr, nullptr);
   std::printf("%-10s %4d %10d %9.2f %10.0f %9.1f %8.2f %8.3f %5.2f-%-5.2f %s\n", code,
     adaptation, mesh.NumberOfTets(), seconds, mesh.NumberOfTets() / seconds, peakMB,
@@ -97,7 +86,10 @@ int main(int argc, char** argv)
   const std::string mmg = argc > 6 ? argv[6] : "";
   TetMesh input;
   std::string error;
-  if (!ReadMeditMesh(argv[3], input, error))
+  const std::string source = argv[3];
+  if (source.rfind("cube:", 0) == 0)
+    input = MakeCubeMesh(std::atoi(source.c_str() + 5)); // the structured cube, 6 n^3 tets
+  else if (!ReadMeditMesh(source, input, error))
   {
     std::cerr << error << "\n";
     return 1;
@@ -115,7 +107,7 @@ int main(int argc, char** argv)
     TetMesh mesh = input;
     for (int i = 1; i <= adaptations; ++i)
     {
-      SetMetric(mesh, kind, scale);
+      SetAnalyticMetric(mesh, kind, scale);
       double seconds = 0.0;
       if (useMmg)
       {

@@ -120,7 +120,6 @@ TEST(CavityRemesh, InvertedTetNamesTheCell)
   grid->ReplaceCell(2, 4, swapped);
   vtkSmartPointer<vtkUnstructuredGrid> out;
   const std::string errors = Remesh(grid, out);
-  EXPECT_NE(errors.find("2"), std::string::npos) << errors;
-  EXPECT_NE(errors, "");
+  EXPECT_NE(errors.find("tetrahedron 2 is inverted"), std::string::npos) << errors;
   EXPECT_EQ(out->GetNumberOfCells(), 0);
 }
