@@ -79,7 +79,7 @@ void TriangleFaceIndex::Build(const TetMesh& mesh)
     if (!mesh.IsTriangleAlive(s))
       continue;
     const Index* v = mesh.Triangle(s);
-    this->Insert(s, v[0], v[1], v[2], mesh.triRefs[s] == ConstrainedFaceRef);
+    this->Insert(s, v[0], v[1], v[2], IsConstrainedRef(mesh.triRefs[s]));
   }
   this->IndexedCapacity = mesh.TriangleCapacity();
   this->IndexedCount = mesh.NumberOfTriangles();
@@ -136,7 +136,7 @@ void TriangleFaceIndex::Add(const TetMesh& mesh, Index s)
   if (this->Keys.empty() || 2 * (used + 1) >= this->Keys.size())
     this->Rehash(PowerOfTwoAtLeast(4 * (used + 1)));
   const Index* v = mesh.Triangle(s);
-  this->Insert(s, v[0], v[1], v[2], mesh.triRefs[s] == ConstrainedFaceRef);
+  this->Insert(s, v[0], v[1], v[2], IsConstrainedRef(mesh.triRefs[s]));
   ++this->IndexedCount;
 }
 
@@ -276,7 +276,7 @@ CavityOperator::Wall CavityOperator::FaceWall(const TetMesh& mesh, Index t, int 
   const Index s = this->TriangleIndex.Find(
     v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)], v[TetMesh::FaceVertex(f, 2)]);
   if (s != InvalidIndex)
-    return mesh.triRefs[s] == ConstrainedFaceRef ? Wall::Constrained : Wall::Surface;
+    return IsConstrainedRef(mesh.triRefs[s]) ? Wall::Constrained : Wall::Surface;
   const Index n = mesh.tetNeighbors[4 * t + f];
   if (n == InvalidIndex)
     return Wall::Boundary;
@@ -576,7 +576,7 @@ CavityState CavityOperator::Correct(const TetMesh& mesh, const double* p)
     const int f = code % 4;
     const Index s = this->TriangleIndex.Find(
       v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)], v[TetMesh::FaceVertex(f, 2)]);
-    if (s != InvalidIndex && mesh.triRefs[s] == ConstrainedFaceRef)
+    if (s != InvalidIndex && IsConstrainedRef(mesh.triRefs[s]))
       this->TouchesConstrained = true;
   }
   this->BoundaryVerified = true;

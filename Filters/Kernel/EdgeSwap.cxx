@@ -153,7 +153,7 @@ bool SwapSurfaceEdge(RemeshState& state, RingTriangulation& solver, Index a, Ind
   // no other face around ab may carry one.
   const Index sc = state.TriangleOn(a, b, c), sd = state.TriangleOn(a, b, d);
   if (sc == InvalidIndex || sd == InvalidIndex || mesh.triRefs[sc] != mesh.triRefs[sd] ||
-    mesh.triRefs[sc] == ConstrainedFaceRef)
+    IsConstrainedRef(mesh.triRefs[sc]))
     return false;
   for (std::size_t i = 1; i + 1 < ring.size(); ++i)
     if (state.TriangleOn(a, b, ring[i]) != InvalidIndex)

@@ -196,7 +196,7 @@ bool RemeshState::EdgeOnTriangle(
       if (s == InvalidIndex)
         continue;
       found = true;
-      if (constrained && this->Mesh.triRefs[s] == ConstrainedFaceRef)
+      if (constrained && IsConstrainedRef(this->Mesh.triRefs[s]))
         *constrained = true;
     }
   }

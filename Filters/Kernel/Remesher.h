@@ -13,24 +13,24 @@
 #include <string>
 #include <vector>
 
-namespace paraadapt
-{
+namespace paraadapt {
 /// What users set, after Mmg's options.
-struct RemeshOptions
-{
-  double hmin = 0.0;      // smallest size asked of the metric (0 = no bound)
-  double hmax = 0.0;      // largest size (0 = no bound)
-  double gradation = 0.0; // size growth per unit length, like Mmg's -hgrad (<= 1 = none)
+struct RemeshOptions {
+  double hmin = 0.0; // smallest size asked of the metric (0 = no bound)
+  double hmax = 0.0; // largest size (0 = no bound)
+  double gradation =
+      0.0; // size growth per unit length, like Mmg's -hgrad (<= 1 = none)
   double ridgeAngle = 45.0; // degrees: a dihedral angle above it makes a ridge
-  int passes = 12;        // most passes of split, collapse, swap, smoothing
+  int passes = 12;          // most passes of split, collapse, swap, smoothing
   bool insert = true;
   bool collapse = true;
   bool swap = true;
   bool swapSurface = true; // also swap edges of planar surface patches
   bool smooth = true;
   bool freezeSurface = false; // surface points and triangles stay as they are
-  int verbosity = 0;          // 1: one line per pass, 3: and why each refused split was refused
-  std::ostream* log = nullptr; // where verbose lines go (none if null)
+  int verbosity =
+      0; // 1: one line per pass, 3: and why each refused split was refused
+  std::ostream *log = nullptr; // where verbose lines go (none if null)
   /// Called after each pass with the fraction done; returning false aborts
   /// (the mesh is left valid, as after the last finished operation).
   std::function<bool(double)> progress;
@@ -64,21 +64,20 @@ struct RemeshOptions
 };
 
 /// Operation counts of one pass.
-struct RemeshPassCounts
-{
+struct RemeshPassCounts {
   int pass = 0;
   std::int64_t splits = 0;        // volume insertions on long edges
   std::int64_t surfaceSplits = 0; // splits of surface (and ridge) edges
   std::int64_t collapses = 0;
   std::int64_t swaps = 0; // edge swaps (3-2 included) and face swaps 2-3
   std::int64_t moves = 0; // points moved by smoothing
-  std::int64_t refused = 0; // operations tried and refused (validity or quality)
-  Index tets = 0;         // live tets after the pass
+  std::int64_t refused =
+      0;          // operations tried and refused (validity or quality)
+  Index tets = 0; // live tets after the pass
   double seconds = 0.0;
 };
 
-struct RemeshResult
-{
+struct RemeshResult {
   bool ok = false;      // false: bad input, the mesh is unchanged
   bool aborted = false; // progress returned false
   std::string error;    // names the problem and the first offending id
@@ -91,24 +90,27 @@ struct RemeshResult
 /**
  * Adapts `mesh` in place to its point metric (mesh.metric), which is kept as
  * the background field: new and moved points take the log-Euclidean
- * interpolation of the input metric. Triangles with ref ConstrainedFaceRef
- * (-1) are constrained: their points, edges and faces never change. Boundary
- * faces without a triangle get one (ref 0) first, so the boundary is always
- * explicit. Point global ids, if any, are kept for the input points and set
- * to -1 for new ones. The output is compacted (no holes), with adjacency.
+ * interpolation of the input metric. Triangles with a negative ref
+ * (ConstrainedFaceRef, CutFaceRef) are constrained: their points, edges and
+ * faces never change. Boundary faces without a triangle get one (ref 0) first,
+ * so the boundary is always explicit. Point global ids, if any, are kept for
+ * the input points and set to -1 for new ones. The output is compacted (no
+ * holes), with adjacency.
  *
  * Needs: positive tets, an SPD metric at every point; any defect is reported
  * in `error` and the mesh is not touched.
  */
-RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options = RemeshOptions());
+RemeshResult Remesh(TetMesh &mesh,
+                    const RemeshOptions &options = RemeshOptions());
 
 /// Mmg-style gradation of the point metric (-hgrad): along every edge the
 /// size may grow at most by the factor beta per unit metric length; the
-/// metrics are intersected edge by edge until nothing changes. beta <= 1: no-op.
-void GradeMetric(TetMesh& mesh, double beta);
+/// metrics are intersected edge by edge until nothing changes. beta <= 1:
+/// no-op.
+void GradeMetric(TetMesh &mesh, double beta);
 
 /// The per-pass lines printed at verbosity 1, also for the filter's log.
-std::string FormatPassCounts(const RemeshPassCounts& counts);
+std::string FormatPassCounts(const RemeshPassCounts &counts);
 } // namespace paraadapt
 
 #endif

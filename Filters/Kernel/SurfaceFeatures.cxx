@@ -51,7 +51,7 @@ void SurfaceFeatures::Build(const TetMesh& mesh, double ridgeAngleDegrees, bool 
     if (!mesh.IsTriangleAlive(s))
       continue;
     const Index* v = mesh.Triangle(s);
-    const bool frozen = freezeSurface || mesh.triRefs[s] == ConstrainedFaceRef;
+    const bool frozen = freezeSurface || IsConstrainedRef(mesh.triRefs[s]);
     for (int k = 0; k < 3; ++k)
     {
       uses.push_back({ Key(v[k], v[(k + 1) % 3]), s });

@@ -1,0 +1,439 @@
+#include "LevelAdapt.h"
+
+#include "Cavity.h"
+#include "Hilbert.h"
+#include "Interface.h"
+#include "Metric.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace paraadapt {
+namespace {
+double Now() {
+  using Clock = std::chrono::steady_clock;
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+using FaceKey = std::array<Index, 3>;
+
+FaceKey SortedFace(const Index *v) {
+  FaceKey k = {v[0], v[1], v[2]};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+struct FaceKeyHash {
+  std::size_t operator()(const FaceKey &k) const {
+    std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
+    h ^= static_cast<std::uint64_t>(k[1]) + 0x7F4A7C15ULL + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(k[2]) + 0x165667B1ULL + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+/// +1 or -1: the cyclic order of `v` against the sorted key (even or odd
+/// permutation).
+int Parity(const Index *v) {
+  int inversions = (v[0] > v[1]) + (v[0] > v[2]) + (v[1] > v[2]);
+  return inversions % 2 == 0 ? 1 : -1;
+}
+
+constexpr int TetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+SymTensor MidMetric(const SymTensor &a, const SymTensor &b) {
+  const SymTensor la = MetricLog(a), lb = MetricLog(b);
+  SymTensor mean;
+  for (int i = 0; i < 6; ++i)
+    mean[i] = 0.5 * (la[i] + lb[i]);
+  return MetricExp(mean);
+}
+} // namespace
+
+std::vector<TetMesh> ExtractParts(const TetMesh &mesh,
+                                  const std::vector<int> &part, int parts) {
+  std::vector<TetMesh> out(static_cast<std::size_t>(parts));
+  std::vector<char> keep(mesh.TetCapacity(), 0);
+  for (int k = 0; k < parts; ++k) {
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+      keep[t] = mesh.IsTetAlive(t) && part[t] == k;
+    out[k] = ExtractTets(mesh, keep, nullptr, CutFaceRef);
+    DropMirroredTriangles(out[k]);
+  }
+  return out;
+}
+
+void DropMirroredTriangles(TetMesh &mesh) {
+  std::unordered_map<FaceKey, int, FaceKeyHash> constrainedParity;
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.IsTriangleAlive(s) && IsConstrainedRef(mesh.triRefs[s]))
+      constrainedParity[SortedFace(mesh.Triangle(s))] =
+          Parity(mesh.Triangle(s));
+  if (constrainedParity.empty())
+    return;
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s) {
+    if (!mesh.IsTriangleAlive(s) || IsConstrainedRef(mesh.triRefs[s]))
+      continue;
+    const auto it = constrainedParity.find(SortedFace(mesh.Triangle(s)));
+    if (it != constrainedParity.end() && it->second != Parity(mesh.Triangle(s)))
+      mesh.RemoveTriangle(s);
+  }
+}
+
+std::vector<char> NextInterfaceTets(const TetMesh &part,
+                                    const RemeshOptions &options,
+                                    bool cavityCorrection) {
+  std::vector<char> onCut(part.NumberOfPoints(), 0);
+  bool anyCut = false;
+  for (Index s = 0; s < part.TriangleCapacity(); ++s) {
+    if (part.IsTriangleAlive(s) && part.triRefs[s] == CutFaceRef) {
+      const Index *v = part.Triangle(s);
+      onCut[v[0]] = onCut[v[1]] = onCut[v[2]] = 1;
+      anyCut = true;
+    }
+  }
+  std::vector<char> keep = anyCut ? TetsTouchingPoints(part, onCut)
+                                  : std::vector<char>(part.TetCapacity(), 0);
+  if (!anyCut || !cavityCorrection)
+    return keep;
+
+  // §3.4: simulate the next level's operations on the interface's edges.
+  std::vector<char> grownBall(part.NumberOfPoints(), 0);
+  std::vector<Index> cavityTets;
+  std::unordered_set<std::uint64_t> seen;
+  CavityOperator cavity;
+  cavity.Attach(part);
+  for (Index t = 0; t < part.TetCapacity(); ++t) {
+    if (!keep[t])
+      continue;
+    const Index *v = part.Tet(t);
+    for (const auto &e : TetEdges) {
+      const Index a = std::min(v[e[0]], v[e[1]]),
+                  b = std::max(v[e[0]], v[e[1]]);
+      if (!seen.insert((static_cast<std::uint64_t>(a) << 32) |
+                       static_cast<std::uint64_t>(b))
+               .second)
+        continue;
+      const SymTensor ma = part.Metric(a), mb = part.Metric(b);
+      const double length =
+          EdgeLength(part.PointPtr(a), part.PointPtr(b), ma, mb);
+      if (length < options.collapseLength) {
+        grownBall[a] = grownBall[b] = 1;
+      } else if (length > options.splitLength) {
+        const Point3 pa = part.Point(a), pb = part.Point(b);
+        const double mid[3] = {0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]),
+                               0.5 * (pa[2] + pb[2])};
+        if (cavity.BuildEdgeCavity(part, mid, MidMetric(ma, mb), a, b, t) ==
+            CavityState::Ok)
+          cavityTets.insert(cavityTets.end(), cavity.Tets().begin(),
+                            cavity.Tets().end());
+        else
+          grownBall[a] = grownBall[b] = 1;
+      }
+    }
+  }
+  const std::vector<char> balls = TetsTouchingPoints(part, grownBall);
+  for (Index t = 0; t < part.TetCapacity(); ++t)
+    keep[t] |= balls[t];
+  for (const Index t : cavityTets)
+    keep[t] = 1;
+  return keep;
+}
+
+GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part) {
+  if (level < 1 || level >= 128 || part < 0 || part >= (1 << 16))
+    throw std::invalid_argument(
+        "NewPointIdBase: level in [1, 127], part in [0, 65535]");
+  const std::uint64_t block = (static_cast<std::uint64_t>(level - 1) << 16) |
+                              static_cast<std::uint64_t>(part);
+  return firstNewId + static_cast<GlobalId>(block << 32);
+}
+
+bool AdaptPart(TetMesh &part, const LevelAdaptOptions &options, int level,
+               int partIndex, PartOutcome &outcome, std::string &error) {
+  const double start = Now();
+  outcome = PartOutcome();
+  if (part.pointGlobalIds.size() !=
+      static_cast<std::size_t>(part.NumberOfPoints())) {
+    error = "part " + std::to_string(partIndex) + " has no point global ids";
+    return false;
+  }
+  outcome.remesh = Remesh(part, options.remesh);
+  if (!outcome.remesh.ok) {
+    error = "part " + std::to_string(partIndex) + " of level " +
+            std::to_string(level) + ": " + outcome.remesh.error;
+    outcome.finished = std::move(part);
+    return false;
+  }
+  GlobalId next = NewPointIdBase(options.firstNewId, level, partIndex);
+  for (GlobalId &id : part.pointGlobalIds)
+    if (id < 0)
+      id = next++;
+
+  std::vector<char> keep =
+      NextInterfaceTets(part, options.remesh, options.cavityCorrection);
+  const bool anyInterface =
+      std::any_of(keep.begin(), keep.end(), [](char k) { return k != 0; });
+  if (!anyInterface) {
+    outcome.finished = std::move(part);
+  } else {
+    outcome.interface = ExtractTets(part, keep, nullptr, ConstrainedFaceRef);
+    for (Index t = 0; t < part.TetCapacity(); ++t)
+      keep[t] = part.IsTetAlive(t) && !keep[t];
+    outcome.finished = ExtractTets(part, keep, nullptr, ConstrainedFaceRef);
+    DropMirroredTriangles(outcome.interface);
+    DropMirroredTriangles(outcome.finished);
+  }
+  part.Clear();
+  outcome.seconds = Now() - start;
+  return true;
+}
+
+TetMesh MergeByGlobalId(std::vector<TetMesh> &pieces) {
+  TetMesh out;
+  std::size_t points = 0, tets = 0;
+  bool metric = true;
+  for (const TetMesh &piece : pieces) {
+    if (piece.pointGlobalIds.size() !=
+        static_cast<std::size_t>(piece.NumberOfPoints()))
+      throw std::invalid_argument(
+          "MergeByGlobalId: every piece needs point global ids");
+    points += piece.NumberOfPoints();
+    tets += piece.NumberOfTets();
+    metric = metric && piece.HasMetric();
+  }
+  std::unordered_map<GlobalId, Index> merged;
+  merged.reserve(points);
+  out.coords.reserve(3 * points);
+  out.tetVertices.reserve(4 * tets);
+  out.tetRefs.reserve(tets);
+  struct Tri {
+    Index v[3];
+    int ref;
+  };
+  std::vector<Tri> triangles;
+  for (TetMesh &piece : pieces) {
+    std::vector<Index> local(piece.NumberOfPoints());
+    for (Index p = 0; p < piece.NumberOfPoints(); ++p) {
+      const auto inserted =
+          merged.emplace(piece.pointGlobalIds[p], out.NumberOfPoints());
+      if (inserted.second) {
+        out.coords.insert(out.coords.end(), piece.coords.begin() + 3 * p,
+                          piece.coords.begin() + 3 * p + 3);
+        out.pointGlobalIds.push_back(piece.pointGlobalIds[p]);
+        if (metric)
+          out.metric.insert(out.metric.end(), piece.metric.begin() + 6 * p,
+                            piece.metric.begin() + 6 * p + 6);
+      }
+      local[p] = inserted.first->second;
+    }
+    for (Index t = 0; t < piece.TetCapacity(); ++t) {
+      if (!piece.IsTetAlive(t))
+        continue;
+      const Index *v = piece.Tet(t);
+      out.AddTet(local[v[0]], local[v[1]], local[v[2]], local[v[3]],
+                 piece.tetRefs[t]);
+    }
+    for (Index s = 0; s < piece.TriangleCapacity(); ++s) {
+      if (!piece.IsTriangleAlive(s))
+        continue;
+      const Index *v = piece.Triangle(s);
+      triangles.push_back(
+          {{local[v[0]], local[v[1]], local[v[2]]}, piece.triRefs[s]});
+    }
+    piece.Clear();
+    piece = TetMesh();
+  }
+  out.BuildAdjacency();
+
+  // Faces that are interior now: their cut (negative) triangles go.
+  std::unordered_set<FaceKey, FaceKeyHash> interior;
+  for (Index t = 0; t < out.TetCapacity(); ++t) {
+    for (int f = 0; f < 4; ++f) {
+      if (out.tetNeighbors[4 * t + f] == InvalidIndex ||
+          out.tetNeighbors[4 * t + f] / 4 < t)
+        continue;
+      const Index *v = out.Tet(t);
+      const Index face[3] = {v[TetMesh::FaceVertex(f, 0)],
+                             v[TetMesh::FaceVertex(f, 1)],
+                             v[TetMesh::FaceVertex(f, 2)]};
+      interior.insert(SortedFace(face));
+    }
+  }
+  std::unordered_set<FaceKey, FaceKeyHash>
+      kept; // key with the parity and sign folded in
+  for (const Tri &tri : triangles) {
+    FaceKey key = SortedFace(tri.v);
+    if (IsConstrainedRef(tri.ref) && interior.count(key))
+      continue;
+    // One triangle per face, orientation and kind (constrained or surface).
+    FaceKey tagged = key;
+    tagged[0] = 4 * key[0] + (Parity(tri.v) > 0 ? 0 : 1) +
+                (IsConstrainedRef(tri.ref) ? 2 : 0);
+    if (!kept.insert(tagged).second)
+      continue;
+    out.AddTriangle(tri.v[0], tri.v[1], tri.v[2], tri.ref);
+  }
+  return out;
+}
+
+int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous) {
+  int parts = std::max(1, previous);
+  if (minTetsPerPart > 0.0) {
+    const double fit = std::floor(estimatedTets / minTetsPerPart);
+    if (fit < parts)
+      parts = std::max(1, static_cast<int>(fit));
+  }
+  return parts;
+}
+
+void ParallelForEach(int count, int threads,
+                     const std::function<void(int)> &task) {
+  threads = std::max(1, std::min(threads, count));
+  if (threads == 1) {
+    for (int i = 0; i < count; ++i)
+      task(i);
+    return;
+  }
+  std::atomic<int> next(0);
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto worker = [&]() {
+    for (int i = next++; i < count; i = next++) {
+      try {
+        task(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure)
+          failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 0; k < threads; ++k)
+    pool.emplace_back(worker);
+  for (std::thread &th : pool)
+    th.join();
+  if (failure)
+    std::rethrow_exception(failure);
+}
+
+LevelAdaptResult AdaptInLevels(TetMesh &mesh, const LevelAdaptOptions &options,
+                               const FinishedPieceSink &sink) {
+  LevelAdaptResult result;
+  if (!mesh.HasMetric()) {
+    result.error = "the mesh has no metric";
+    return result;
+  }
+  if (mesh.pointGlobalIds.empty()) {
+    mesh.pointGlobalIds.resize(mesh.NumberOfPoints());
+    std::iota(mesh.pointGlobalIds.begin(), mesh.pointGlobalIds.end(),
+              GlobalId(0));
+  }
+  LevelAdaptOptions opts = options;
+  if (opts.firstNewId <= 0)
+    opts.firstNewId = 1 + *std::max_element(mesh.pointGlobalIds.begin(),
+                                            mesh.pointGlobalIds.end());
+  if (!mesh.HasAdjacency())
+    mesh.BuildAdjacency();
+  if (mesh.NumberOfTriangles() == 0)
+    mesh.AddMissingBoundaryTriangles(0);
+
+  int parts = std::max(1, opts.parts);
+  for (int level = 1; mesh.NumberOfTets() > 0; ++level) {
+    const double start = Now();
+    LevelStats stats;
+    stats.level = level;
+    stats.domainTets = mesh.NumberOfTets();
+    const std::vector<double> density = ComputeTetWork(mesh, WorkMode::Density);
+    // d_M counts volumes of sqrt(det M)^-1; a unit regular tet has 1 / (6 sqrt
+    // 2) of it.
+    stats.estimatedTets = 6.0 * std::sqrt(2.0) *
+                          std::accumulate(density.begin(), density.end(), 0.0);
+    if (level > 1) {
+      HilbertRenumber(mesh);
+      mesh.BuildAdjacency();
+      parts = PartsForLevel(stats.estimatedTets, opts.minTetsPerPart, parts);
+    }
+    if (level >= opts.maxLevels)
+      parts = 1;
+    parts = static_cast<int>(std::min<Index>(parts, mesh.NumberOfTets()));
+
+    std::vector<TetMesh> pieces;
+    if (parts == 1) {
+      pieces.push_back(std::move(mesh));
+    } else {
+      const std::vector<double> work =
+          opts.workMode == WorkMode::Density
+              ? density
+              : ComputeTetWork(mesh, opts.workMode);
+      PartitionResult partition;
+      const PartitionMethod method =
+          level == 1 ? PartitionMethod::Hilbert : PartitionMethod::BFSRestart;
+      if (!PartitionTets(mesh, work, parts, method, partition)) {
+        result.error =
+            "level " + std::to_string(level) + ": " + partition.error;
+        return result;
+      }
+      pieces = ExtractParts(mesh, partition.part, parts);
+    }
+    mesh = TetMesh();
+    stats.partitionSeconds = Now() - start;
+    stats.parts = parts;
+    stats.cores = std::min(parts, std::max(1, opts.threads));
+
+    std::vector<PartOutcome> outcomes(pieces.size());
+    std::vector<std::string> errors(pieces.size());
+    std::vector<char> failed(pieces.size(), 0);
+    ParallelForEach(static_cast<int>(pieces.size()), opts.threads, [&](int k) {
+      if (!AdaptPart(pieces[k], opts, level, k, outcomes[k], errors[k])) {
+        failed[k] = 1;
+        return;
+      }
+      const Index finished = outcomes[k].finished.NumberOfTets();
+      if (finished > 0 && !sink(outcomes[k].finished, level, k)) {
+        failed[k] = 1;
+        errors[k] = "the output of part " + std::to_string(k) + " of level " +
+                    std::to_string(level) + " could not be stored";
+      }
+      outcomes[k].finished = TetMesh(); // out of core: its memory goes now
+      outcomes[k].finishedTets = finished;
+    });
+    std::vector<TetMesh> interfaces;
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      if (failed[k]) {
+        result.error = errors[k];
+        return result;
+      }
+      stats.finishedTets += outcomes[k].finishedTets;
+      stats.slowestPartSeconds =
+          std::max(stats.slowestPartSeconds, outcomes[k].seconds);
+      if (outcomes[k].interface.NumberOfTets() > 0)
+        interfaces.push_back(std::move(outcomes[k].interface));
+    }
+    outcomes.clear();
+    mesh = MergeByGlobalId(interfaces);
+    stats.interfaceTets = mesh.NumberOfTets();
+    result.finishedTets += stats.finishedTets;
+    stats.totalFinished = result.finishedTets;
+    stats.seconds = Now() - start;
+    result.levels.push_back(stats);
+    // An interface that does not shrink is finished as one part.
+    if (stats.interfaceTets > 0 &&
+        stats.interfaceTets >= 0.9 * stats.domainTets)
+      parts = 1;
+  }
+  result.ok = true;
+  return result;
+}
+} // namespace paraadapt

@@ -1,0 +1,151 @@
+// The seed paper's coarse-grained loop on one process (§1, §3.4): partition,
+// remesh every part with its cut frozen, write what is finished, and carry
+// the elements around the cuts over to the next level, until nothing is left.
+// The steps are public so that the MPI filter can run them rank by rank.
+#ifndef paraadapt_LevelAdapt_h
+#define paraadapt_LevelAdapt_h
+
+#include "Partition.h"
+#include "Remesher.h"
+#include "TetMesh.h"
+#include "Work.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace paraadapt {
+struct LevelAdaptOptions {
+  RemeshOptions remesh;
+  int parts = 1;   // parts of level 1 (the paper: one per core)
+  int threads = 1; // parts remeshed at once
+  /// Fewest output tets (estimated by the metric density) a part of level 2
+  /// or more must get; the number of parts shrinks to honour it (the paper's
+  /// 100 000 tets to insert per core). Level 1 takes `parts` as given.
+  double minTetsPerPart = 100000.0;
+  int maxLevels = 8; // the last level is remeshed as one part
+  WorkMode workMode = WorkMode::Anisotropic;
+  bool cavityCorrection = true; // enlarge interfaces by the cavities of §3.4
+  /// New point ids start here (above every input id); see NewPointIdBase.
+  GlobalId firstNewId = 0;
+};
+
+/// The figures of one level (the columns of the paper's Tables 3 to 8).
+struct LevelStats {
+  int level = 0;
+  int parts = 0;
+  int cores = 0;               // parts remeshed at once (threads x ranks)
+  std::int64_t domainTets = 0; // tets of the level's domain, before remeshing
+  std::int64_t interfaceTets = 0; // tets carried to the next level
+  std::int64_t finishedTets = 0;  // tets finished (written) by this level
+  std::int64_t totalFinished = 0; // tets finished so far
+  double estimatedTets =
+      0.0; // 6 sqrt(2) x metric density: the domain's tets once adapted
+  double seconds = 0.0;            // wall time of the level
+  double partitionSeconds = 0.0;   // of which partitioning and extraction
+  double slowestPartSeconds = 0.0; // the longest remesh + split of one part
+};
+
+/// What AdaptPart made of one part.
+struct PartOutcome {
+  TetMesh
+      finished; // tets no cut touches, with ConstrainedFaceRef on the interface
+  TetMesh interface; // tets for the next level (empty when the part had no cut)
+  RemeshResult remesh;
+  std::int64_t finishedTets = 0; // kept once `finished` is handed over
+  double seconds = 0.0;
+};
+
+/**
+ * Every part of `mesh` as a closed mesh (ExtractTets): faces between two
+ * parts carry a CutFaceRef triangle on both sides, point global ids are kept
+ * (a mesh without ids gets its local ids). A surface triangle lying on a cut
+ * goes to one side only (see DropMirroredTriangles). Needs adjacency.
+ * O(parts x capacity) for the flags.
+ */
+std::vector<TetMesh> ExtractParts(const TetMesh &mesh,
+                                  const std::vector<int> &part, int parts);
+
+/// Removes the non-negative triangles that lie on a face carrying a negative
+/// (constrained) triangle of the opposite orientation: such a surface triangle
+/// faces out of the tet on the other side of the cut, whose piece keeps it, so
+/// that the union of the pieces holds every surface triangle once.
+void DropMirroredTriangles(TetMesh &mesh);
+
+/**
+ * Per tet slot of a remeshed part, 1 for the tets of the next level's
+ * interface: those with a vertex on a CutFaceRef triangle (§3.4, the balls of
+ * the cut's vertices), enlarged when `cavityCorrection` is on by what the next
+ * level will need around the edges of those tets: both end balls of an edge
+ * shorter than options.collapseLength (a collapse), the Delaunay cavity of
+ * the metric midpoint of an edge longer than options.splitLength (an
+ * insertion; its end balls when the cavity cannot be built). Needs adjacency
+ * and the metric. O(capacity) flags plus the interface's edges.
+ */
+std::vector<char> NextInterfaceTets(const TetMesh &part,
+                                    const RemeshOptions &options,
+                                    bool cavityCorrection);
+
+/// The id of the first new point of `part` at `level`: new ids are
+/// firstNewId + ((level - 1) 2^16 + part) 2^32 + k, unique whatever thread or
+/// rank remeshes the part, and the same for any number of them.
+/// Levels < 128, parts < 2^16, fewer than 2^32 new points per part.
+GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part);
+
+/**
+ * Remeshes `part` (its negative-ref triangles frozen), numbers its new points
+ * from NewPointIdBase(level, partIndex), and splits it into its finished tets
+ * and the next interface (NextInterfaceTets); `part` is released. A part
+ * without cut faces is finished whole. Returns false with `error` when the
+ * remesher refused the part (it is then left as it was, in `finished`).
+ */
+bool AdaptPart(TetMesh &part, const LevelAdaptOptions &options, int level,
+               int partIndex, PartOutcome &outcome, std::string &error);
+
+/**
+ * One mesh from pieces that share points by global id (every piece must have
+ * them). Tets are appended in piece order; a point takes the coordinates and
+ * metric of its first piece. Triangles: one per face and orientation;
+ * negative-ref triangles on faces that became interior are dropped, so cuts
+ * between merged pieces vanish while faces against finished pieces stay
+ * constrained. The pieces are released as they are read. Adjacency is built.
+ */
+TetMesh MergeByGlobalId(std::vector<TetMesh> &pieces);
+
+/// The number of parts of a level's domain: at most `previous`, at least one,
+/// and no more than estimatedTets / minTetsPerPart.
+int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous);
+
+/// Called with every finished piece as soon as it is finished, possibly from
+/// several threads at once (the callee serialises what must be). The piece
+/// may be moved from. Return false to stop the loop (e.g. the disk is full).
+using FinishedPieceSink =
+    std::function<bool(TetMesh &piece, int level, int part)>;
+
+struct LevelAdaptResult {
+  bool ok = false;
+  std::string error;
+  std::vector<LevelStats> levels;
+  std::int64_t finishedTets = 0;
+};
+
+/**
+ * The whole loop in this process, with options.threads parts at a time:
+ * level 1 partitions `mesh` (Hilbert order of the points, as given) into
+ * options.parts, the next levels partition the merged interface (Hilbert
+ * renumbered) with BFS with restart into PartsForLevel parts, the last
+ * (options.maxLevels, or when the interface stops shrinking below 90 % of its
+ * domain) into one. `mesh` is consumed. Every finished piece goes to `sink`;
+ * the union of the pieces is one conforming mesh by point global ids.
+ */
+LevelAdaptResult AdaptInLevels(TetMesh &mesh, const LevelAdaptOptions &options,
+                               const FinishedPieceSink &sink);
+
+/// Runs task(i) for i in [0, count) on `threads` threads, each taking the
+/// next index as it finishes one (parts differ in cost).
+void ParallelForEach(int count, int threads,
+                     const std::function<void(int)> &task);
+} // namespace paraadapt
+
+#endif
