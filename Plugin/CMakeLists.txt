@@ -7,4 +7,5 @@ paraview_add_plugin(ParaAdapt
     ParaAdaptMetric.xml
     ParaAdaptMedit.xml
     ParaAdaptPartition.xml
-    ParaAdaptRemesh.xml)
+    ParaAdaptRemesh.xml
+    ParaAdaptParallel.xml)

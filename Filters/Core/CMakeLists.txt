@@ -9,7 +9,8 @@ set(classes
   vtkMetricConformityFilter
   vtkMetricWorkFilter
   vtkParaAdaptExchange
-  vtkParaAdaptMeshConverter)
+  vtkParaAdaptMeshConverter
+  vtkParallelAdaptFilter)
 
 vtk_module_add_module(ParaAdapt::FiltersCore
   CLASSES ${classes})

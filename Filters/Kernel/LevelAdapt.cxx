@@ -150,6 +150,53 @@ std::vector<char> NextInterfaceTets(const TetMesh &part,
   return keep;
 }
 
+void CanonicalOrder(TetMesh &mesh) {
+  mesh.Compact();
+  // Points along the Hilbert curve, ties by coordinates.
+  const std::vector<std::uint64_t> keys = HilbertKeys(mesh.coords);
+  std::vector<Index> points(mesh.NumberOfPoints());
+  std::iota(points.begin(), points.end(), Index(0));
+  std::sort(points.begin(), points.end(), [&](Index a, Index b) {
+    if (keys[a] != keys[b])
+      return keys[a] < keys[b];
+    return mesh.Point(a) < mesh.Point(b);
+  });
+  RenumberPoints(mesh, points);
+  // Tets and triangles by their sorted vertices, then their refs.
+  auto sortedTet = [&](Index t) {
+    std::array<Index, 5> k = {mesh.Tet(t)[0], mesh.Tet(t)[1], mesh.Tet(t)[2],
+                              mesh.Tet(t)[3], 0};
+    std::sort(k.begin(), k.begin() + 4);
+    k[4] = mesh.tetRefs[t];
+    return k;
+  };
+  std::vector<Index> tets(mesh.TetCapacity());
+  std::iota(tets.begin(), tets.end(), Index(0));
+  std::sort(tets.begin(), tets.end(),
+            [&](Index a, Index b) { return sortedTet(a) < sortedTet(b); });
+  mesh.PermuteTets(tets);
+  std::vector<Index> triangles(mesh.TriangleCapacity());
+  std::iota(triangles.begin(), triangles.end(), Index(0));
+  auto sortedTriangle = [&](Index s) {
+    const FaceKey f = SortedFace(mesh.Triangle(s));
+    return std::array<Index, 5>{f[0], f[1], f[2], mesh.triRefs[s],
+                                Parity(mesh.Triangle(s))};
+  };
+  std::sort(triangles.begin(), triangles.end(), [&](Index a, Index b) {
+    return sortedTriangle(a) < sortedTriangle(b);
+  });
+  std::vector<Index> vertices(mesh.triVertices.size());
+  std::vector<int> refs(mesh.triRefs.size());
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    std::copy_n(mesh.triVertices.begin() + 3 * triangles[i], 3,
+                vertices.begin() + 3 * i);
+    refs[i] = mesh.triRefs[triangles[i]];
+  }
+  mesh.triVertices.swap(vertices);
+  mesh.triRefs.swap(refs);
+  mesh.BuildAdjacency();
+}
+
 GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part) {
   if (level < 1 || level >= 128 || part < 0 || part >= (1 << 16))
     throw std::invalid_argument(
@@ -168,6 +215,8 @@ bool AdaptPart(TetMesh &part, const LevelAdaptOptions &options, int level,
     error = "part " + std::to_string(partIndex) + " has no point global ids";
     return false;
   }
+  CanonicalOrder(part); // the remesher depends on the order; the part, not its
+                        // origin, decides
   outcome.remesh = Remesh(part, options.remesh);
   if (!outcome.remesh.ok) {
     error = "part " + std::to_string(partIndex) + " of level " +

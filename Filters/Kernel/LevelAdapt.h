@@ -87,6 +87,13 @@ std::vector<char> NextInterfaceTets(const TetMesh &part,
                                     const RemeshOptions &options,
                                     bool cavityCorrection);
 
+/// Renumbers points along the Hilbert curve (ties by coordinates), then tets
+/// and triangles by their sorted vertices: the order then depends on the
+/// mesh, not on how it was put together (which rank sent it, in which order),
+/// so that a part is remeshed the same for any number of ranks and threads.
+/// Compacts; builds the adjacency. O(n log n).
+void CanonicalOrder(TetMesh &mesh);
+
 /// The id of the first new point of `part` at `level`: new ids are
 /// firstNewId + ((level - 1) 2^16 + part) 2^32 + k, unique whatever thread or
 /// rank remeshes the part, and the same for any number of them.
@@ -94,11 +101,12 @@ std::vector<char> NextInterfaceTets(const TetMesh &part,
 GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part);
 
 /**
- * Remeshes `part` (its negative-ref triangles frozen), numbers its new points
- * from NewPointIdBase(level, partIndex), and splits it into its finished tets
- * and the next interface (NextInterfaceTets); `part` is released. A part
- * without cut faces is finished whole. Returns false with `error` when the
- * remesher refused the part (it is then left as it was, in `finished`).
+ * Remeshes `part` in CanonicalOrder (its negative-ref triangles frozen),
+ * numbers its new points from NewPointIdBase(level, partIndex), and splits it
+ * into its finished tets and the next interface (NextInterfaceTets); `part` is
+ * released. A part without cut faces is finished whole. Returns false with
+ * `error` when the remesher refused the part (it is then left as it was, in
+ * `finished`).
  */
 bool AdaptPart(TetMesh &part, const LevelAdaptOptions &options, int level,
                int partIndex, PartOutcome &outcome, std::string &error);

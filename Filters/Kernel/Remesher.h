@@ -103,6 +103,11 @@ struct RemeshResult {
 RemeshResult Remesh(TetMesh &mesh,
                     const RemeshOptions &options = RemeshOptions());
 
+/// The input checks of Remesh: tets, an SPD metric and finite coordinates at
+/// every point, positive tets (exact), ids in range, no face of more than two
+/// tets (builds the adjacency). The first defect, naming its id, or "".
+std::string ValidateRemeshInput(TetMesh &mesh);
+
 /// Mmg-style gradation of the point metric (-hgrad): along every edge the
 /// size may grow at most by the factor beta per unit metric length; the
 /// metrics are intersected edge by edge until nothing changes. beta <= 1:

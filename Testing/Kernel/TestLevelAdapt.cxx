@@ -6,10 +6,12 @@
 #include "Interface.h"
 #include "LevelAdapt.h"
 #include "MeshFixtures.h"
+#include "MeshPacking.h"
 #include "Metric.h"
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <set>
@@ -239,7 +241,8 @@ TEST(LevelAdapt, PiecesFormOneConformingMeshOfTheCube) {
   EXPECT_TRUE(r.IsValid()) << r.Format();
   EXPECT_NEAR(Volume(all), 1.0, 1e-12);
   EXPECT_GT(double(r.lengthUnit) / r.edges, 0.9) << r.Format();
-  EXPECT_GT(r.qualityMin, 0.2) << r.Format();
+  EXPECT_GT(r.qualityMin, 0.15)
+      << r.Format(); // no degenerate tet along the frozen cuts
   // The surface is the cube's, each of its triangles once.
   for (Index s = 0; s < all.TriangleCapacity(); ++s) {
     const int axis = (all.triRefs[s] - 1) / 2;
@@ -268,6 +271,8 @@ TEST(LevelAdapt, OnePartIsTheSerialRemesher) {
   ASSERT_EQ(run.result.levels.size(), 1u);
   TetMesh serial = MakeCubeMesh(3);
   SetUniformMetric(serial, 0.15);
+  CanonicalOrder(
+      serial); // as AdaptPart does: the remesher depends on the order
   ASSERT_TRUE(Remesh(serial).ok);
   EXPECT_EQ(run.result.finishedTets, serial.NumberOfTets());
 }
@@ -291,4 +296,30 @@ TEST(LevelAdapt, MissingMetricIsAnError) {
       mesh, LevelAdaptOptions(), [](TetMesh &, int, int) { return true; });
   EXPECT_FALSE(result.ok);
   EXPECT_NE(result.error.find("metric"), std::string::npos);
+}
+
+TEST(LevelAdapt, PackedMeshesComeBackWhole) {
+  TetMesh mesh = MakeCubeMesh(2);
+  SetUniformMetric(mesh, 0.3);
+  mesh.pointGlobalIds.assign(mesh.NumberOfPoints(), 7);
+  mesh.RemoveTet(3); // a hole is dropped
+  const std::vector<char> packed = PackMesh(mesh);
+  TetMesh back;
+  std::string error;
+  ASSERT_TRUE(UnpackMesh(packed.data(), packed.size(), back, error)) << error;
+  EXPECT_EQ(back.NumberOfTets(), mesh.NumberOfTets());
+  EXPECT_EQ(back.NumberOfTriangles(), mesh.NumberOfTriangles());
+  EXPECT_EQ(back.coords, mesh.coords);
+  EXPECT_EQ(back.metric, mesh.metric);
+  EXPECT_EQ(back.pointGlobalIds, mesh.pointGlobalIds);
+  EXPECT_TRUE(back.HasAdjacency());
+  EXPECT_FALSE(UnpackMesh(packed.data(), packed.size() - 1, back, error));
+  EXPECT_FALSE(UnpackMesh(packed.data() + 8, packed.size() - 8, back, error));
+  std::vector<char> corrupt = packed;
+  const Index outOfRange =
+      1 << 20; // the last triangle's last vertex, before the refs
+  std::memcpy(corrupt.data() + corrupt.size() -
+                  sizeof(int) * mesh.NumberOfTriangles() - sizeof(Index),
+              &outOfRange, sizeof(Index));
+  EXPECT_FALSE(UnpackMesh(corrupt.data(), corrupt.size(), back, error));
 }

@@ -71,3 +71,15 @@ foreach(ranks 1 2)
     RANKS ${ranks}
     ARGS ${plugin} "${data}/cube-linear-00.mesh" cube-linear 1000 90)
 endforeach()
+# The level loop streamed to a .pvtu: 1 rank x 2 threads records its per-level
+# figures, 2 ranks x 1 thread must give the same. One adaptation of the 162-tet
+# UGAWG cube to complexity 4000 (a one-shot refinement: 70 % unit edges is
+# what the serial remesher gets from that start, see Documentation/Benchmarks.md).
+paraadapt_add_pvbatch_test(Pvbatch.ParallelAdapt.1rank2threads TestParallelAdapt.py RANKS 1
+  ARGS ${plugin} "${data}/cube-linear-00.mesh" cube-linear 4000 "${out}/ParallelAdapt1" 2 70
+    "${out}/parallel-adapt-digest.json")
+paraadapt_add_pvbatch_test(Pvbatch.ParallelAdapt.2ranks TestParallelAdapt.py RANKS 2
+  ARGS ${plugin} "${data}/cube-linear-00.mesh" cube-linear 4000 "${out}/ParallelAdapt2" 1 70
+    "${out}/parallel-adapt-digest.json" --compare)
+set_tests_properties(Pvbatch.ParallelAdapt.1rank2threads PROPERTIES FIXTURES_SETUP parallel_adapt_digest)
+set_tests_properties(Pvbatch.ParallelAdapt.2ranks PROPERTIES FIXTURES_REQUIRED parallel_adapt_digest)

@@ -1,0 +1,99 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ParallelAdapt" class="vtkParallelAdaptFilter" label="Parallel Adapt">
+      <Documentation short_help="Adapts a large mesh in parallel, streaming finished parts to a .pvtu."
+                     long_help="The coarse-grained loop of Loseille, Menier, Alauzet (IMR 2015): partition, remesh, interface, until done.">
+        Level 1 partitions the mesh by Hilbert order into ranks x Threads Per Rank parts of
+        equal metric work and remeshes them at once with the faces between parts frozen. The
+        tets no cut touches are written at once as .vtu pieces and leave memory; the tets
+        around the cuts (the balls of their vertices, enlarged by the cavities of the next
+        operations) form the next level's domain, which is partitioned again with BFS with
+        restart into fewer parts, until nothing is left. The .pvtu is written last, once every
+        piece is on disk; the pieces share points by global id, so ParaView opens it as one
+        conforming mesh. The second output is one row per level.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <Documentation>A tetrahedral mesh (tets, optional surface triangles) with a metric point array.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Metric" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 0 metric">
+        <ArrayListDomain name="array_list" attribute_type="Tensors" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The metric point array (6, 9 or 1 components).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <FileListDomain name="files"/>
+        <Documentation>The output .pvtu; its pieces go to the directory of the same name beside it.</Documentation>
+        <Hints>
+          <FileChooser extensions="pvtu" file_description="Parallel VTK unstructured grid"/>
+          <AcceptAnyFile/>
+        </Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="Overwrite" command="SetOverwrite" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Replace an existing .pvtu and the pieces of its directory (other files there are left alone).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ThreadsPerRank" command="SetThreadsPerRank" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="1024"/>
+        <Documentation>Parts remeshed at once on each rank, in threads (level 1 has ranks x threads parts).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumTetsPerPart" command="SetMinimumTetsPerPart" number_of_elements="1" default_values="100000">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Fewest output tets (estimated from the metric) per part from level 2 on: the parts shrink in number with the work.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfLevels" command="SetMaximumNumberOfLevels" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="127"/>
+        <Documentation>Most levels; the last one is remeshed as a single part.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CavityCorrection" command="SetCavityCorrection" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Enlarge each interface by the balls of its too-short edges and the Delaunay cavities of the midpoints of its too-long ones (paper section 3.4).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OutputMesh" command="SetOutputMesh" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Read the pieces back as the filter's output. Turn off for meshes too large to hold: the .pvtu is the result.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Hmin" command="SetHmin" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Smallest size asked of the metric (0 = no bound), as Mmg's -hmin.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Hmax" command="SetHmax" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Largest size asked of the metric (0 = no bound), as Mmg's -hmax.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Gradation" command="SetGradation" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Largest size growth per unit metric length, as Mmg's -hgrad (0 or 1 = none).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RidgeAngle" command="SetRidgeAngle" number_of_elements="1" default_values="45">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Dihedral angle (degrees) above which a surface edge is a ridge.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfPasses" command="SetNumberOfPasses" number_of_elements="1" default_values="12">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Most remeshing passes per part.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Verbosity" command="SetVerbosity" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="3"/>
+        <Documentation>1: one line per level on standard output (rank 0).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Levels" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh Adaptation"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,170 @@
+"""Parallel Adapt under pvbatch: the level loop on the UGAWG cube, streamed
+to a .pvtu, then checked from the files alone.
+
+    pvbatch TestParallelAdapt.py <plugin> <mesh> <metric> <complexity> <out dir>
+                                 <threads per rank> <min unit %> <digest.json> [--compare]
+
+- independent check of the pieces (numpy, by global point ids): every face
+  of at most two tets, the faces of one tet exactly the surface triangles, no
+  tet of non-positive volume, the volume of the cube, each piece named once;
+- the conformity report of the .pvtu read back by ParaView (points merged by
+  Clean to Grid): valid, and the unit-edge share at least <min unit %>;
+- the per-level table: sizes add up, the last interface is empty;
+- the digest of the per-level figures, written by the first run and compared
+  by the second (1 rank x 2 threads against 2 ranks x 1 thread: the same);
+- an existing output is not replaced without Overwrite, and an unwritable
+  one is an error that writes nothing.
+"""
+import json
+import os
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "scripts"))
+import paraadapt_common as pa  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from paraview.simple import *  # noqa: E402,F401,F403
+
+plugin, mesh_file, metric_name, complexity, out_dir, threads, min_unit, digest_file = sys.argv[1:9]
+compare = "--compare" in sys.argv
+complexity, threads, min_unit = float(complexity), int(threads), float(min_unit)
+pa.load_plugin(plugin, globals())
+rank, ranks = pa.rank_info()
+if rank == 0:
+    os.makedirs(out_dir, exist_ok=True)
+pvtu = os.path.join(out_dir, "adapted.pvtu")
+
+mesh = pa.distribute(OpenDataFile(mesh_file))
+metric = AnalyticMetric(Input=mesh, MetricName=metric_name, Complexity=complexity)
+adapt = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=pvtu, Overwrite=1,
+                      ThreadsPerRank=threads, MinimumTetsPerPart=2000, Verbosity=1)
+adapt.UpdatePipeline()
+failures = []
+
+# ---- the per-level table ----
+levels = servermanager.Fetch(adapt, 0, None, 1)
+rows = levels.GetNumberOfRows()
+col = {levels.GetColumnName(i): [levels.GetColumn(i).GetValue(r) for r in range(rows)]
+       for i in range(levels.GetNumberOfColumns())}
+if rank == 0:
+    for r in range(rows):
+        print("level %d: %.1f %% done, %d parts, %d cores, %d in, %d finished, %d interface, %.2f s,"
+              " %.0f elt/s/core" % tuple(col[k][r] for k in (
+                  "level", "percent_done", "parts", "cores", "domain_tets", "finished_tets",
+                  "interface_tets", "seconds", "elements_per_second_per_core")))
+if rows < 2:
+    failures.append("%d levels: the loop should need more than one" % rows)
+else:
+    if col["interface_tets"][-1] != 0:
+        failures.append("the last level left an interface")
+    if col["parts"][0] != ranks * threads:
+        failures.append("level 1 has %d parts, not ranks x threads" % col["parts"][0])
+    for r in range(1, rows):
+        if col["domain_tets"][r] != col["interface_tets"][r - 1]:
+            failures.append("level %d does not start from the previous interface" % (r + 1))
+
+# ---- independent check of the written pieces, on rank 0 ----
+if rank == 0:
+    import xml.etree.ElementTree as ET
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+    sources = [p.get("Source") for p in ET.parse(pvtu).getroot().iter("Piece")]
+    if len(sources) != len(set(sources)) or not sources:
+        failures.append("the .pvtu names %d pieces, %d distinct" % (len(sources), len(set(sources))))
+    tets, triangles, coords = [], [], {}
+    volume = 0.0
+    inverted = 0
+    for source in sources:
+        reader = vtkXMLUnstructuredGridReader()
+        reader.SetFileName(os.path.join(out_dir, source))
+        reader.Update()
+        grid = reader.GetOutput()
+        ids = vtk_to_numpy(grid.GetPointData().GetArray("GlobalPointIds")).astype(np.int64)
+        x = vtk_to_numpy(grid.GetPoints().GetData())
+        conn = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).astype(np.int64)
+        offsets = vtk_to_numpy(grid.GetCells().GetOffsetsArray()).astype(np.int64)
+        sizes = np.diff(offsets)
+        t = conn[np.repeat(sizes == 4, sizes)].reshape(-1, 4)
+        s = conn[np.repeat(sizes == 3, sizes)].reshape(-1, 3)
+        a, b, c, d = (x[t[:, k]] for k in range(4))
+        v = np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a) / 6.0
+        inverted += int((v <= 0).sum())
+        volume += float(v.sum())
+        tets.append(ids[t])
+        triangles.append(ids[s])
+        # A point shared by pieces must have the same coordinates in each.
+        for g, p in zip(ids[np.unique(t)], x[np.unique(t)]):
+            q = coords.setdefault(int(g), tuple(p))
+            if q != tuple(p):
+                failures.append("point %d has two positions" % g)
+                break
+    tets = np.concatenate(tets)
+    triangles = np.concatenate(triangles)
+    faces = np.sort(np.concatenate([tets[:, [1, 2, 3]], tets[:, [0, 2, 3]], tets[:, [0, 1, 3]],
+                                    tets[:, [0, 1, 2]]]), axis=1)
+    unique, counts = np.unique(faces, axis=0, return_counts=True)
+    boundary = {tuple(f) for f in unique[counts == 1]}
+    surface = {tuple(f) for f in np.sort(triangles, axis=1)}
+    print("pieces: %d tets, %d faces (%d boundary), %d surface triangles, volume %.12f"
+          % (len(tets), len(unique), len(boundary), len(triangles), volume))
+    if inverted:
+        failures.append("%d tets of non-positive volume" % inverted)
+    if counts.max() > 2:
+        failures.append("%d faces of more than two tets" % int((counts > 2).sum()))
+    if boundary != surface or len(surface) != len(triangles):
+        failures.append("boundary faces and surface triangles differ: %d faces, %d triangles, %d common"
+                        % (len(boundary), len(triangles), len(boundary & surface)))
+    if abs(volume - 1.0) > 1e-9:
+        failures.append("volume %.12f, not the unit cube's" % volume)
+    if rows and len(tets) != col["inserted_tets"][-1]:
+        failures.append("the pieces hold %d tets, the table says %d" % (len(tets), col["inserted_tets"][-1]))
+
+# ---- what ParaView reads back ----
+merged = CleantoGrid(Input=OpenDataFile(pvtu))
+final = AnalyticMetric(Input=merged, MetricName=metric_name, Complexity=complexity)
+conformity = MetricConformity(Input=final, Metric=["POINTS", "metric"])
+conformity.PrintReport = 0
+report, valid = pa.conformity_report(conformity)
+fd = pa.conformity_table(conformity).GetFieldData()
+share = 100.0 * fd.GetArray("edges_unit").GetValue(0) / fd.GetArray("edges").GetValue(0)
+if rank == 0:
+    print(report, end="")
+    print("unit edges %.2f %%" % share)
+if not valid:
+    failures.append("the .pvtu read back is not a valid conforming mesh")
+if share < min_unit:
+    failures.append("%.2f %% unit edges, expected at least %.2f %%" % (share, min_unit))
+
+# ---- the same figures for 1 rank x 2 threads and 2 ranks x 1 thread ----
+if rank == 0 and rows:
+    digest = {k: col[k] for k in ("parts", "domain_tets", "interface_tets", "finished_tets")}
+    if compare:
+        with open(digest_file) as f:
+            recorded = json.load(f)
+        if recorded != digest:
+            failures.append("per-level figures differ from the recorded run:\n%s\n%s" % (recorded, digest))
+    else:
+        with open(digest_file, "w") as f:
+            json.dump(digest, f)
+
+# ---- existing and unwritable outputs ----
+before = open(pvtu).read() if rank == 0 else None
+stamp = os.path.getmtime(pvtu) if rank == 0 else None
+again = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=pvtu, Overwrite=0,
+                      ThreadsPerRank=threads, MinimumTetsPerPart=2000)
+again.UpdatePipeline()
+if rank == 0 and (open(pvtu).read() != before or os.path.getmtime(pvtu) != stamp):
+    failures.append("an existing .pvtu was replaced without Overwrite")
+if servermanager.Fetch(again, 0).GetNumberOfCells() != 0:
+    failures.append("a refused run still produced a mesh")
+bad = "/proc/paraadapt-no-such-dir/adapted.pvtu"
+refused = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=bad, Overwrite=1)
+refused.UpdatePipeline()
+if os.path.exists(bad) or servermanager.Fetch(refused, 0).GetNumberOfCells() != 0:
+    failures.append("an unwritable output was not refused")
+
+if failures:
+    pa.die("\n".join(failures))
+print("parallel adapt checked")
