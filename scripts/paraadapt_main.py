@@ -1,14 +1,18 @@
-"""ParaAdapt's main job, run with pvbatch (under mpiexec for several ranks).
+"""ParaAdapt's main job: a parallel adaptation, run with pvbatch (under mpiexec for several ranks).
 
     mpiexec -n 2 pvbatch scripts/paraadapt_main.py --plugin <ParaAdapt.so> \
-        --input Data/pragmatic-cube-linear.meshb --metric cube-linear --output out.pvtu
+        --input Data/pragmatic-cube-linear.meshb --metric cube-linear --complexity 30000 \
+        --output out.pvtu
 
 Reads a mesh (.mesh/.meshb/.vtu/.pvtu), evaluates the analytic metric at its
-points (or uses the mesh's own `metric` point array with --metric none), spreads
-it over the ranks, optionally adapts it (--adapt N: N rounds of Cavity Remesh,
-each rank on its piece), computes its conformity report, writes the result as a
-.pvtu and prints the report. The multi-level parallel loop (issue 5) will take
-over --adapt; this command line stays.
+points (or uses the mesh's own `metric` point array with --metric none),
+spreads it over the ranks and runs Parallel Adapt: level 1 remeshes
+ranks x threads parts at once, the next levels the shrinking interfaces,
+every finished part streamed to a .vtu piece of the output .pvtu, which is
+written last. Prints the per-level table as it goes (the paper's Tables 3-8),
+then the conformity report of the .pvtu read back (skip it with --no-report
+for outputs too large for one rank's memory). --levels 0 skips the
+adaptation: the input and its report are written as they are.
 """
 import argparse
 import os
@@ -16,7 +20,22 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paraadapt_common as pa  # noqa: E402
+from paraview import servermanager  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
+
+
+def print_levels(adapt):
+    table = servermanager.Fetch(adapt, 0, None, 1)
+    names = [table.GetColumnName(i) for i in range(table.GetNumberOfColumns())]
+    col = {n: table.GetColumnByName(n) for n in names}
+    print("%5s %7s %10s %12s %6s %9s %6s %9s %11s" % (
+        "level", "% done", "interface", "inserted", "parts", "seconds", "cores", "elt/s", "elt/s/core"))
+    for r in range(table.GetNumberOfRows()):
+        v = {n: col[n].GetValue(r) for n in names}
+        print("%5d %6.1f%% %10d %12d %6d %9.2f %6d %9.0f %11.0f" % (
+            v["level"], v["percent_done"], v["interface_tets"], v["inserted_tets"], v["parts"],
+            v["seconds"], v["cores"], v["elements_per_second"], v["elements_per_second_per_core"]))
+    return table.GetNumberOfRows()
 
 
 def main():
@@ -26,11 +45,19 @@ def main():
     p.add_argument("--metric", default="cube-linear",
                    help="analytic metric (cube-linear, polar-1, polar-2, uniform) or 'none' to use the input's")
     p.add_argument("--complexity", type=float, default=0.0, help="target complexity of the analytic metric")
-    p.add_argument("--adapt", type=int, default=0,
-                   help="adaptations by Cavity Remesh before the report (each rank adapts its "
-                        "piece, the faces between pieces frozen; the multi-level loop is issue 5)")
-    p.add_argument("--output", required=True, help="output .pvtu")
+    p.add_argument("--output", required=True, help="output .pvtu (its pieces go to the directory of its stem)")
     p.add_argument("--overwrite", action="store_true", help="allow replacing an existing output")
+    p.add_argument("--levels", type=int, default=8,
+                   help="most levels of the parallel loop (the last is one part); 0: no adaptation")
+    p.add_argument("--threads", type=int, default=1, help="parts remeshed at once per rank, in threads")
+    p.add_argument("--min-tets-per-part", type=float, default=100000,
+                   help="fewest output tets per part from level 2 on (the paper: 100000)")
+    p.add_argument("--no-cavity-correction", action="store_true",
+                   help="interfaces of the vertex balls only, without the cavities of section 3.4")
+    p.add_argument("--hmin", type=float, default=0.0)
+    p.add_argument("--hmax", type=float, default=0.0)
+    p.add_argument("--gradation", type=float, default=0.0, help="as Mmg's -hgrad (0 = none)")
+    p.add_argument("--no-report", action="store_true", help="skip reading the output back for its report")
     args = p.parse_args()
 
     if not args.output.endswith(".pvtu"):
@@ -40,6 +67,7 @@ def main():
     if not os.path.exists(args.input):
         pa.die("input '%s' does not exist" % args.input)
     pa.load_plugin(args.plugin, globals())
+    rank, ranks = pa.rank_info()
 
     reader = OpenDataFile(args.input)
     if reader is None:
@@ -47,21 +75,43 @@ def main():
     mesh = pa.distribute(reader)
     if args.metric != "none":
         mesh = AnalyticMetric(Input=mesh, MetricName=args.metric, Complexity=args.complexity)
-    for _ in range(args.adapt):
-        mesh = CavityRemesh(Input=mesh, Metric=["POINTS", "metric"])
-        if args.metric != "none":
-            # The benchmark's procedure: the analytic metric at the new vertices.
-            mesh = AnalyticMetric(Input=mesh, MetricName=args.metric, Complexity=args.complexity)
-    conformity = MetricConformity(Input=mesh, Metric=["POINTS", "metric"])
+
+    if args.levels == 0:
+        conformity = MetricConformity(Input=mesh, Metric=["POINTS", "metric"])
+        conformity.PrintReport = 0
+        report, valid = pa.conformity_report(conformity)
+        pa.write_pvtu(OutputPort(conformity, 0), args.output)
+        if rank == 0:
+            print("wrote %s (%d pieces)" % (args.output, ranks))
+            print(report, end="")
+        if not valid:
+            pa.die("the mesh is not valid (see the validity line above)")
+        return
+
+    adapt = ParallelAdapt(Input=mesh, Metric=["POINTS", "metric"], FileName=args.output,
+                          Overwrite=int(args.overwrite), ThreadsPerRank=args.threads,
+                          MinimumTetsPerPart=args.min_tets_per_part, MaximumNumberOfLevels=args.levels,
+                          CavityCorrection=int(not args.no_cavity_correction), Hmin=args.hmin,
+                          Hmax=args.hmax, Gradation=args.gradation, OutputMesh=0, Verbosity=1)
+    adapt.UpdatePipeline()
+    rows = print_levels(adapt) if rank == 0 else 1
+    if not os.path.exists(args.output) or rows == 0:
+        pa.die("the parallel adaptation failed (see the error above); nothing was written")
+    if rank == 0:
+        print("wrote %s" % args.output)
+    if args.no_report:
+        return
+    # The .pvtu as ParaView reads it, points of the pieces merged into one mesh.
+    back = CleantoGrid(Input=OpenDataFile(args.output))
+    if args.metric != "none":
+        back = AnalyticMetric(Input=back, MetricName=args.metric, Complexity=args.complexity)
+    conformity = MetricConformity(Input=back, Metric=["POINTS", "metric"])
     conformity.PrintReport = 0
     report, valid = pa.conformity_report(conformity)
-    pa.write_pvtu(OutputPort(conformity, 0), args.output)
-    rank, ranks = pa.rank_info()
     if rank == 0:
-        print("wrote %s (%d pieces)" % (args.output, ranks))
         print(report, end="")
     if not valid:
-        pa.die("the mesh is not valid (see the validity line above)")
+        pa.die("the adapted mesh is not valid (see the validity line above)")
 
 
 if __name__ == "__main__":

@@ -39,6 +39,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -47,43 +48,44 @@
 #include <unordered_map>
 
 vtkStandardNewMacro(vtkParallelAdaptFilter);
-vtkCxxSetObjectMacro(vtkParallelAdaptFilter, Controller,
-                     vtkMultiProcessController);
+vtkCxxSetObjectMacro(vtkParallelAdaptFilter, Controller, vtkMultiProcessController);
 
 using paraadapt::GlobalId;
 using paraadapt::Index;
 using paraadapt::TetMesh;
 using Exchange = vtkParaAdaptExchange;
 
-namespace {
+namespace
+{
 constexpr int SizeTag = 93071;
 constexpr int DataTag = 93072;
-constexpr vtkIdType Chunk = vtkIdType(1)
-                            << 28; // MPI counts are ints: send in 256 MB chunks
+constexpr vtkIdType Chunk = vtkIdType(1) << 28; // MPI counts are ints: send in 256 MB chunks
 
-double Now() {
-  return std::chrono::duration<double>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-int RankOf(vtkMultiProcessController *c) {
+int RankOf(vtkMultiProcessController* c)
+{
   return c ? c->GetLocalProcessId() : 0;
 }
 
-int RanksOf(vtkMultiProcessController *c) {
+int RanksOf(vtkMultiProcessController* c)
+{
   return c ? c->GetNumberOfProcesses() : 1;
 }
 
-void SendBlob(vtkMultiProcessController *c, const std::vector<char> &blob,
-              int to) {
+void SendBlob(vtkMultiProcessController* c, const std::vector<char>& blob, int to)
+{
   const vtkIdType size = static_cast<vtkIdType>(blob.size());
   c->Send(&size, 1, to, SizeTag);
   for (vtkIdType at = 0; at < size; at += Chunk)
     c->Send(blob.data() + at, std::min(Chunk, size - at), to, DataTag);
 }
 
-std::vector<char> ReceiveBlob(vtkMultiProcessController *c, int from) {
+std::vector<char> ReceiveBlob(vtkMultiProcessController* c, int from)
+{
   vtkIdType size = 0;
   c->Receive(&size, 1, from, SizeTag);
   std::vector<char> blob(static_cast<std::size_t>(size));
@@ -92,43 +94,51 @@ std::vector<char> ReceiveBlob(vtkMultiProcessController *c, int from) {
   return blob;
 }
 
-bool AnyRank(bool flag, vtkMultiProcessController *c) {
+/// Only when empty: a directory of the same name may hold a user's files.
+void RemoveEmptyDirectory(const std::string& path)
+{
+  std::error_code ignored;
+  std::filesystem::remove(path, ignored);
+}
+
+bool AnyRank(bool flag, vtkMultiProcessController* c)
+{
   return RanksOf(c) > 1 ? Exchange::AnyRank(flag, c) : flag;
 }
 
 /// Faces this piece shares with a piece of another rank (per 4 t + f), by
 /// the sorted global ids of their points, matched at the owner of their key.
-std::vector<char> FacesSharedWithOtherRanks(const TetMesh &mesh,
-                                            vtkMultiProcessController *c) {
+std::vector<char> FacesSharedWithOtherRanks(const TetMesh& mesh, vtkMultiProcessController* c)
+{
   std::vector<char> shared(mesh.tetVertices.size(), 0);
   const int ranks = RanksOf(c);
   if (ranks < 2)
     return shared;
   std::vector<std::vector<long long>> out(ranks);
-  for (Index t = 0; t < mesh.TetCapacity(); ++t) {
-    for (int f = 0; mesh.IsTetAlive(t) && f < 4; ++f) {
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+  {
+    for (int f = 0; mesh.IsTetAlive(t) && f < 4; ++f)
+    {
       if (mesh.tetNeighbors[4 * t + f] != paraadapt::InvalidIndex)
         continue;
-      const Index *v = mesh.Tet(t);
-      std::array<long long, 3> g = {
-          mesh.pointGlobalIds[v[TetMesh::FaceVertex(f, 0)]],
-          mesh.pointGlobalIds[v[TetMesh::FaceVertex(f, 1)]],
-          mesh.pointGlobalIds[v[TetMesh::FaceVertex(f, 2)]]};
+      const Index* v = mesh.Tet(t);
+      std::array<long long, 3> g = { mesh.pointGlobalIds[v[TetMesh::FaceVertex(f, 0)]],
+        mesh.pointGlobalIds[v[TetMesh::FaceVertex(f, 1)]],
+        mesh.pointGlobalIds[v[TetMesh::FaceVertex(f, 2)]] };
       std::sort(g.begin(), g.end());
-      auto &o = out[Exchange::OwnerOf(
-          Exchange::Combine(Exchange::Combine(g[0], g[1]), g[2]), ranks)];
-      o.insert(o.end(), {g[0], g[1], g[2], RankOf(c), 4LL * t + f});
+      auto& o =
+        out[Exchange::OwnerOf(Exchange::Combine(Exchange::Combine(g[0], g[1]), g[2]), ranks)];
+      o.insert(o.end(), { g[0], g[1], g[2], RankOf(c), 4LL * t + f });
     }
   }
   const std::vector<long long> in = Exchange::AllToAll(out, c);
   constexpr std::size_t W = 5;
   std::map<std::array<long long, 3>, std::vector<std::size_t>> byFace;
   for (std::size_t i = 0; i + W <= in.size(); i += W)
-    byFace[{in[i], in[i + 1], in[i + 2]}].push_back(i);
+    byFace[{ in[i], in[i + 1], in[i + 2] }].push_back(i);
   std::vector<std::vector<long long>> replies(ranks);
-  for (const auto &face : byFace)
-    if (face.second.size() == 2 &&
-        in[face.second[0] + 3] != in[face.second[1] + 3])
+  for (const auto& face : byFace)
+    if (face.second.size() == 2 && in[face.second[0] + 3] != in[face.second[1] + 3])
       for (const std::size_t i : face.second)
         replies[in[i + 3]].push_back(in[i + 4]);
   for (const long long id : Exchange::AllToAll(replies, c))
@@ -139,15 +149,18 @@ std::vector<char> FacesSharedWithOtherRanks(const TetMesh &mesh,
 /// Cut triangles on the faces shared with other ranks (the rank boundary is
 /// a cut of level 1), surface triangles (ref 0) on the remaining faces
 /// without one.
-void MarkRankCuts(TetMesh &mesh, vtkMultiProcessController *c) {
+void MarkRankCuts(TetMesh& mesh, vtkMultiProcessController* c)
+{
   const std::vector<char> shared = FacesSharedWithOtherRanks(mesh, c);
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
     for (int f = 0; mesh.IsTetAlive(t) && f < 4; ++f)
-      if (shared[4 * static_cast<std::size_t>(t) + f]) {
-        const Index *v = mesh.Tet(t);
+      if (shared[4 * static_cast<std::size_t>(t) + f])
+      {
+        const Index* v = mesh.Tet(t);
         mesh.AddTriangle(v[TetMesh::FaceVertex(f, 0)],
-                         v[TetMesh::FaceVertex(f, 1)],
-                         v[TetMesh::FaceVertex(f, 2)], paraadapt::CutFaceRef);
+          v[TetMesh::FaceVertex(f, 1)],
+          v[TetMesh::FaceVertex(f, 2)],
+          paraadapt::CutFaceRef);
       }
   mesh.AddMissingBoundaryTriangles(0);
   paraadapt::DropMirroredTriangles(mesh);
@@ -155,10 +168,10 @@ void MarkRankCuts(TetMesh &mesh, vtkMultiProcessController *c) {
 
 /// Writes a finished piece (its surface triangles, not the constrained ones)
 /// in inline binary with zlib (appended data trips Debian 12's expat).
-bool WritePiece(TetMesh &piece, const std::string &path, std::string &error) {
+bool WritePiece(TetMesh& piece, const std::string& path, std::string& error)
+{
   for (Index s = 0; s < piece.TriangleCapacity(); ++s)
-    if (piece.IsTriangleAlive(s) &&
-        paraadapt::IsConstrainedRef(piece.triRefs[s]))
+    if (piece.IsTriangleAlive(s) && paraadapt::IsConstrainedRef(piece.triRefs[s]))
       piece.RemoveTriangle(s);
   vtkNew<vtkUnstructuredGrid> grid;
   vtkParaAdaptMeshConverter::FromTetMesh(piece, grid);
@@ -167,39 +180,44 @@ bool WritePiece(TetMesh &piece, const std::string &path, std::string &error) {
   writer->SetFileName(path.c_str());
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+  {
     error = "cannot write " + path;
     return false;
   }
   return true;
 }
 
-std::string XmlTypeOf(vtkDataArray *a) {
-  switch (a->GetDataType()) {
-  case VTK_DOUBLE:
-    return "Float64";
-  case VTK_FLOAT:
-    return "Float32";
-  case VTK_INT:
-    return "Int32";
-  case VTK_ID_TYPE:
-    return sizeof(vtkIdType) == 8 ? "Int64" : "Int32";
-  case VTK_LONG_LONG:
-    return "Int64";
-  default:
-    return "Float64";
+std::string XmlTypeOf(vtkDataArray* a)
+{
+  switch (a->GetDataType())
+  {
+    case VTK_DOUBLE:
+      return "Float64";
+    case VTK_FLOAT:
+      return "Float32";
+    case VTK_INT:
+      return "Int32";
+    case VTK_ID_TYPE:
+      return sizeof(vtkIdType) == 8 ? "Int64" : "Int32";
+    case VTK_LONG_LONG:
+      return "Int64";
+    default:
+      return "Float64";
   }
 }
 
 /// The .pvtu naming `pieces` (paths relative to it), with the arrays of a
 /// piece as written by WritePiece; written beside it then renamed, so that a
 /// reader never sees half of it.
-bool WriteSummary(const std::string &path,
-                  const std::vector<std::string> &pieces, std::string &error) {
+bool WriteSummary(const std::string& path,
+  const std::vector<std::string>& pieces,
+  std::string& error)
+{
   TetMesh sample;
-  sample.coords = {0, 0, 0};
-  sample.metric = {1, 1, 1, 0, 0, 0};
-  sample.pointGlobalIds = {0};
+  sample.coords = { 0, 0, 0 };
+  sample.metric = { 1, 1, 1, 0, 0, 0 };
+  sample.pointGlobalIds = { 0 };
   vtkNew<vtkUnstructuredGrid> grid;
   vtkParaAdaptMeshConverter::FromTetMesh(sample, grid);
   std::ostringstream xml;
@@ -208,23 +226,23 @@ bool WriteSummary(const std::string &path,
          "byte_order=\"LittleEndian\" "
          "header_type=\"UInt64\">\n  <PUnstructuredGrid GhostLevel=\"0\">\n    "
          "<PPointData>\n";
-  for (int i = 0; i < grid->GetPointData()->GetNumberOfArrays(); ++i) {
-    vtkDataArray *a = grid->GetPointData()->GetArray(i);
-    xml << "      <PDataArray type=\"" << XmlTypeOf(a) << "\" Name=\""
-        << a->GetName() << "\" NumberOfComponents=\""
-        << a->GetNumberOfComponents() << "\"/>\n";
+  for (int i = 0; i < grid->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = grid->GetPointData()->GetArray(i);
+    xml << "      <PDataArray type=\"" << XmlTypeOf(a) << "\" Name=\"" << a->GetName()
+        << "\" NumberOfComponents=\"" << a->GetNumberOfComponents() << "\"/>\n";
   }
   xml << "    </PPointData>\n    <PCellData>\n";
-  for (int i = 0; i < grid->GetCellData()->GetNumberOfArrays(); ++i) {
-    vtkDataArray *a = grid->GetCellData()->GetArray(i);
-    xml << "      <PDataArray type=\"" << XmlTypeOf(a) << "\" Name=\""
-        << a->GetName() << "\" NumberOfComponents=\""
-        << a->GetNumberOfComponents() << "\"/>\n";
+  for (int i = 0; i < grid->GetCellData()->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = grid->GetCellData()->GetArray(i);
+    xml << "      <PDataArray type=\"" << XmlTypeOf(a) << "\" Name=\"" << a->GetName()
+        << "\" NumberOfComponents=\"" << a->GetNumberOfComponents() << "\"/>\n";
   }
   xml << "    </PCellData>\n    <PPoints>\n      <PDataArray type=\"Float64\" "
          "Name=\"Points\" "
          "NumberOfComponents=\"3\"/>\n    </PPoints>\n";
-  for (const std::string &piece : pieces)
+  for (const std::string& piece : pieces)
     xml << "    <Piece Source=\"" << piece << "\"/>\n";
   xml << "  </PUnstructuredGrid>\n</VTKFile>\n";
   const std::string temporary = path + ".part";
@@ -232,13 +250,15 @@ bool WriteSummary(const std::string &path,
     std::ofstream file(temporary);
     file << xml.str();
     file.close();
-    if (!file) {
+    if (!file)
+    {
       error = "cannot write " + temporary;
       std::remove(temporary.c_str());
       return false;
     }
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
     error = "cannot rename " + temporary + " to " + path;
     std::remove(temporary.c_str());
     return false;
@@ -247,7 +267,8 @@ bool WriteSummary(const std::string &path,
 }
 
 /// What one rank did in one level.
-struct LevelWork {
+struct LevelWork
+{
   TetMesh interface; // merged over this rank's parts
   long long finishedTets = 0;
   double slowestPart = 0.0;
@@ -256,89 +277,88 @@ struct LevelWork {
 };
 } // namespace
 
-vtkParallelAdaptFilter::vtkParallelAdaptFilter() {
+vtkParallelAdaptFilter::vtkParallelAdaptFilter()
+{
   this->SetNumberOfOutputPorts(2);
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-                               vtkParaAdaptMeshConverter::MetricArrayName());
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkParaAdaptMeshConverter::MetricArrayName());
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
-vtkParallelAdaptFilter::~vtkParallelAdaptFilter() {
+vtkParallelAdaptFilter::~vtkParallelAdaptFilter()
+{
   this->SetController(nullptr);
 }
 
-int vtkParallelAdaptFilter::FillOutputPortInformation(int port,
-                                                      vtkInformation *info) {
-  if (port == 1) {
+int vtkParallelAdaptFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
     info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
     return 1;
   }
   return this->Superclass::FillOutputPortInformation(port, info);
 }
 
-vtkTable *vtkParallelAdaptFilter::GetLevelTable() {
+vtkTable* vtkParallelAdaptFilter::GetLevelTable()
+{
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
 }
 
-int vtkParallelAdaptFilter::RequestData(vtkInformation *,
-                                        vtkInformationVector **inputVector,
-                                        vtkInformationVector *outputVector) {
-  vtkMultiProcessController *c =
-      RanksOf(this->Controller) > 1 ? this->Controller : nullptr;
+int vtkParallelAdaptFilter::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkMultiProcessController* c = RanksOf(this->Controller) > 1 ? this->Controller : nullptr;
   const int rank = RankOf(c), ranks = RanksOf(c);
-  vtkUnstructuredGrid *input = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkUnstructuredGrid *output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  vtkTable *table = vtkTable::GetData(outputVector, 1);
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
   const double start = Now();
 
   // ---- the output names, checked on rank 0 before any work ----
   std::string error;
   const std::string pvtu = this->FileName;
   const std::string directory = vtksys::SystemTools::GetFilenamePath(pvtu);
-  const std::string stem =
-      vtksys::SystemTools::GetFilenameWithoutLastExtension(pvtu);
-  const std::string pieceDir =
-      (directory.empty() ? std::string() : directory + "/") + stem;
-  if (pvtu.empty() ||
-      vtksys::SystemTools::GetFilenameLastExtension(pvtu) != ".pvtu")
+  const std::string stem = vtksys::SystemTools::GetFilenameWithoutLastExtension(pvtu);
+  const std::string prefix = directory.empty() ? std::string() : directory + "/";
+  // Pieces are written to a scratch directory and moved beside the .pvtu only
+  // once all are on disk: a failed run leaves the user's previous output whole.
+  const std::string pieceDir = prefix + stem;
+  const std::string scratchDir = pieceDir + ".partial";
+  auto isOurPiece = [&](const std::string& name)
+  {
+    return name.rfind(stem + "_", 0) == 0 &&
+      vtksys::SystemTools::GetFilenameLastExtension(name) == ".vtu";
+  };
+  auto removeOurPieces = [&](const std::string& dir, const std::vector<std::string>& keep)
+  {
+    vtksys::Directory listing;
+    if (listing.Load(dir))
+      for (unsigned long i = 0; i < listing.GetNumberOfFiles(); ++i)
+      {
+        const std::string name = listing.GetFile(i);
+        if (isOurPiece(name) && std::find(keep.begin(), keep.end(), name) == keep.end())
+          vtksys::SystemTools::RemoveFile(dir + "/" + name);
+      }
+  };
+  if (pvtu.empty() || vtksys::SystemTools::GetFilenameLastExtension(pvtu) != ".pvtu")
     error = "FileName must name a .pvtu file (got '" + pvtu + "')";
-  else if (rank == 0) {
+  else if (rank == 0)
+  {
     const bool exists = vtksys::SystemTools::FileExists(pvtu);
     const bool dirExists = vtksys::SystemTools::FileExists(pieceDir);
     if ((exists || dirExists) && !this->Overwrite)
-      error = (exists ? pvtu : pieceDir) +
-              " exists: turn Overwrite on to replace it";
-    else if (!vtksys::SystemTools::MakeDirectory(pieceDir))
-      error = "cannot create the piece directory " + pieceDir;
-    else {
-      // Only our own pieces are replaced; anything else there stays.
-      vtksys::Directory listing;
-      if (listing.Load(pieceDir))
-        for (unsigned long i = 0; i < listing.GetNumberOfFiles(); ++i) {
-          const std::string name = listing.GetFile(i);
-          if (name.rfind(stem + "_", 0) == 0 &&
-              vtksys::SystemTools::GetFilenameLastExtension(name) == ".vtu")
-            vtksys::SystemTools::RemoveFile(pieceDir + "/" + name);
-        }
-      const std::string probe = pieceDir + "/.paraadapt-write-test";
-      std::ofstream test(probe);
-      test << "ok\n";
-      test.close();
-      if (!test)
-        error = "cannot write in " + pieceDir;
-      vtksys::SystemTools::RemoveFile(probe);
-      if (exists)
-        vtksys::SystemTools::RemoveFile(pvtu);
-    }
+      error = (exists ? pvtu : pieceDir) + " exists: turn Overwrite on to replace it";
   }
-  if (AnyRank(!error.empty(), c)) {
-    vtkErrorMacro(<< (error.empty() ? "another rank failed: see its message"
-                                    : error));
+  if (AnyRank(!error.empty(), c))
+  {
+    vtkErrorMacro(<< (error.empty() ? "another rank failed: see its message" : error));
     return 0;
   }
 
   // ---- input checks on the input as given (ids are the user's) ----
-  vtkDataArray *metric = this->GetInputArrayToProcess(0, inputVector);
+  vtkDataArray* metric = this->GetInputArrayToProcess(0, inputVector);
   vtkSmartPointer<vtkUnstructuredGrid> source = input;
   {
     TetMesh check;
@@ -349,19 +369,42 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
       error = "no metric point array: set the input array to a 1-, 6- or "
               "9-component point array";
     else if (input->GetNumberOfCells() > 0 &&
-             !vtkParaAdaptMeshConverter::ToTetMesh(input, metric, convert,
-                                                   check, error))
+      !vtkParaAdaptMeshConverter::ToTetMesh(input, metric, convert, check, error))
       error = "bad input: " + error;
-    else if (input->GetNumberOfCells() > 0) {
+    else if (input->GetNumberOfCells() > 0)
+    {
       const std::string invalid = paraadapt::ValidateRemeshInput(check);
       if (!invalid.empty())
         error = "bad input: " + invalid;
     }
   }
-  if (AnyRank(!error.empty(), c)) {
-    vtkErrorMacro(<< (error.empty()
-                          ? "another rank has bad input: see its message"
-                          : error));
+  if (AnyRank(!error.empty(), c))
+  {
+    vtkErrorMacro(<< (error.empty() ? "another rank has bad input: see its message" : error));
+    return 0;
+  }
+  // ---- the scratch directory, once the input is known to be good ----
+  if (rank == 0)
+  {
+    if (!vtksys::SystemTools::MakeDirectory(scratchDir))
+      error = "cannot create the piece directory " + scratchDir;
+    else
+    {
+      removeOurPieces(scratchDir, {}); // left by a run that died
+      const std::string probe = scratchDir + "/.paraadapt-write-test";
+      std::ofstream test(probe);
+      test << "ok\n";
+      test.close();
+      if (!test)
+        error = "cannot write in " + scratchDir;
+      vtksys::SystemTools::RemoveFile(probe);
+      if (!error.empty())
+        RemoveEmptyDirectory(scratchDir);
+    }
+  }
+  if (AnyRank(!error.empty(), c))
+  {
+    vtkErrorMacro(<< (error.empty() ? "another rank failed: see its message" : error));
     return 0;
   }
   if (c)
@@ -384,11 +427,12 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
   options.remesh.passes = this->NumberOfPasses;
 
   vtkSmartPointer<vtkUnstructuredGrid> local = source;
-  if (firstParts > 1) {
+  if (firstParts > 1)
+  {
     vtkNew<vtkMetricWorkFilter> work;
     work->SetInputData(source);
     work->SetInputArrayToProcess(
-        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, metric->GetName());
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, metric->GetName());
     vtkNew<vtkMeshPartitionFilter> partition;
     partition->SetInputConnection(work->GetOutputPort());
     partition->SetController(this->Controller);
@@ -396,44 +440,43 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
     partition->SetNumberOfParts(firstParts);
     partition->SetRedistribute(true);
     partition->Update();
-    local =
-        vtkUnstructuredGrid::SafeDownCast(partition->GetOutputDataObject(0));
+    local = vtkUnstructuredGrid::SafeDownCast(partition->GetOutputDataObject(0));
   }
   TetMesh mesh;
   std::vector<int> partOfTet;
-  if (local && local->GetNumberOfCells() > 0) {
+  if (local && local->GetNumberOfCells() > 0)
+  {
     vtkParaAdaptMeshConverter::Options convert;
     convert.deriveBoundaryTriangles = false;
     std::vector<long long> cellOfTet;
-    vtkDataArray *localMetric =
-        local->GetPointData()->GetArray(metric->GetName());
-    if (!vtkParaAdaptMeshConverter::ToTetMesh(local, localMetric, convert, mesh,
-                                              error, &cellOfTet))
+    vtkDataArray* localMetric = local->GetPointData()->GetArray(metric->GetName());
+    if (!vtkParaAdaptMeshConverter::ToTetMesh(local, localMetric, convert, mesh, error, &cellOfTet))
       error = "after partitioning: " + error;
     vtkParaAdaptMeshConverter::GlobalIdsOfTets(local, cellOfTet, mesh);
-    vtkDataArray *part = local->GetCellData()->GetArray("partition");
+    vtkDataArray* part = local->GetCellData()->GetArray("partition");
     partOfTet.assign(mesh.TetCapacity(), 0);
     for (std::size_t t = 0; part && t < cellOfTet.size(); ++t)
       partOfTet[t] = static_cast<int>(part->GetComponent(cellOfTet[t], 0));
   }
   mesh.BuildAdjacency();
-  if (mesh.pointGlobalIds.size() !=
-      static_cast<std::size_t>(mesh.NumberOfPoints())) {
+  if (mesh.pointGlobalIds.size() != static_cast<std::size_t>(mesh.NumberOfPoints()))
+  {
     mesh.pointGlobalIds.resize(mesh.NumberOfPoints());
     for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
       mesh.pointGlobalIds[p] = p;
   }
   MarkRankCuts(mesh, c);
   local = nullptr;
-  if (AnyRank(!error.empty(), c)) {
-    vtkErrorMacro(<< (error.empty() ? "another rank failed: see its message"
-                                    : error));
+  if (AnyRank(!error.empty(), c))
+  {
+    vtkErrorMacro(<< (error.empty() ? "another rank failed: see its message" : error));
     return 0;
   }
   long long topId = -1;
   for (const GlobalId g : mesh.pointGlobalIds)
     topId = std::max<long long>(topId, g);
-  if (c) {
+  if (c)
+  {
     long long globalTop = topId;
     c->AllReduce(&topId, &globalTop, 1, vtkCommunicator::MAX_OP);
     topId = globalTop;
@@ -443,37 +486,40 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
   // ---- the levels ----
   std::vector<std::string> written; // this rank's pieces, relative to the .pvtu
   std::mutex writeMutex;
-  auto runLevel = [&](int level, std::vector<TetMesh> &parts,
-                      const std::vector<int> &ids) {
+  auto runLevel = [&](int level, std::vector<TetMesh>& parts, const std::vector<int>& ids)
+  {
     LevelWork work;
     std::vector<paraadapt::PartOutcome> outcomes(parts.size());
     std::vector<std::string> errors(parts.size());
     std::vector<char> failed(parts.size(), 0);
-    paraadapt::ParallelForEach(
-        static_cast<int>(parts.size()), threads, [&](int k) {
-          if (!paraadapt::AdaptPart(parts[k], options, level, ids[k],
-                                    outcomes[k], errors[k])) {
+    paraadapt::ParallelForEach(static_cast<int>(parts.size()),
+      threads,
+      [&](int k)
+      {
+        if (!paraadapt::AdaptPart(parts[k], options, level, ids[k], outcomes[k], errors[k]))
+        {
+          failed[k] = 1;
+          return;
+        }
+        TetMesh& finished = outcomes[k].finished;
+        outcomes[k].finishedTets = finished.NumberOfTets();
+        if (finished.NumberOfTets() > 0)
+        {
+          const std::string name =
+            stem + "_" + std::to_string(level) + "_" + std::to_string(ids[k]) + ".vtu";
+          std::lock_guard<std::mutex> lock(writeMutex); // VTK's writers, one at a time
+          if (!WritePiece(finished, scratchDir + "/" + name, errors[k]))
             failed[k] = 1;
-            return;
-          }
-          TetMesh &finished = outcomes[k].finished;
-          outcomes[k].finishedTets = finished.NumberOfTets();
-          if (finished.NumberOfTets() > 0) {
-            const std::string name = stem + "_" + std::to_string(level) + "_" +
-                                     std::to_string(ids[k]) + ".vtu";
-            std::lock_guard<std::mutex> lock(
-                writeMutex); // VTK's writers, one at a time
-            if (!WritePiece(finished, pieceDir + "/" + name, errors[k]))
-              failed[k] = 1;
-            else
-              written.push_back(stem + "/" + name);
-          }
-          finished =
-              TetMesh(); // out of core: the finished tets leave memory now
-        });
+          else
+            written.push_back(name);
+        }
+        finished = TetMesh(); // out of core: the finished tets leave memory now
+      });
     std::vector<TetMesh> interfaces;
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      if (failed[k] && !work.failed) {
+    for (std::size_t k = 0; k < parts.size(); ++k)
+    {
+      if (failed[k] && !work.failed)
+      {
         work.failed = true;
         work.error = errors[k];
       }
@@ -492,52 +538,59 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
   bool failed = false;
   std::vector<TetMesh> myParts;
   std::vector<int> myIds;
-  if (mesh.NumberOfTets() > 0) {
-    if (firstParts == 1) {
+  if (mesh.NumberOfTets() > 0)
+  {
+    if (firstParts == 1)
+    {
       myParts.push_back(std::move(mesh));
       myIds.push_back(0);
-    } else {
+    }
+    else
+    {
       // This rank's parts, renumbered 0..n-1 for the extraction.
       std::vector<int> localPart(partOfTet.size());
       std::map<int, int> localIndex;
       for (const int p : partOfTet)
         localIndex.emplace(p, 0);
-      for (auto &entry : localIndex) {
+      for (auto& entry : localIndex)
+      {
         entry.second = static_cast<int>(myIds.size());
         myIds.push_back(entry.first);
       }
       for (std::size_t t = 0; t < partOfTet.size(); ++t)
         localPart[t] = localIndex[partOfTet[t]];
-      myParts = paraadapt::ExtractParts(mesh, localPart,
-                                        static_cast<int>(myIds.size()));
+      myParts = paraadapt::ExtractParts(mesh, localPart, static_cast<int>(myIds.size()));
     }
   }
   mesh = TetMesh();
   double levelStart = start;
-  for (int level = 1;; ++level) {
+  for (int level = 1;; ++level)
+  {
     paraadapt::LevelStats stats;
     stats.level = level;
     stats.parts = parts;
     long long domain = 0;
-    for (const TetMesh &m : myParts)
+    for (const TetMesh& m : myParts)
       domain += m.NumberOfTets();
     LevelWork work = runLevel(level, myParts, myIds);
     myParts.clear();
     myIds.clear();
     failed = AnyRank(work.failed, c);
-    if (failed) {
+    if (failed)
+    {
       if (work.failed)
         vtkErrorMacro(<< work.error);
       else
-        vtkErrorMacro("another rank failed at level " << level
-                                                      << ": see its message");
+        vtkErrorMacro("another rank failed at level " << level << ": see its message");
       break;
     }
     // Per-level figures, summed over the ranks.
-    double figures[3] = {static_cast<double>(domain),
-                         static_cast<double>(work.finishedTets), 0.0};
+    double figures[3] = {
+      static_cast<double>(domain), static_cast<double>(work.finishedTets), 0.0
+    };
     double slowest = work.slowestPart;
-    if (c) {
+    if (c)
+    {
       double sums[3];
       c->AllReduce(figures, sums, 3, vtkCommunicator::SUM_OP);
       std::copy(sums, sums + 3, figures);
@@ -554,10 +607,12 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
 
     // The interfaces meet on rank 0.
     TetMesh next;
-    if (rank == 0) {
+    if (rank == 0)
+    {
       std::vector<TetMesh> gathered;
       gathered.push_back(std::move(work.interface));
-      for (int r = 1; r < ranks; ++r) {
+      for (int r = 1; r < ranks; ++r)
+      {
         const std::vector<char> blob = ReceiveBlob(c, r);
         TetMesh m;
         if (!paraadapt::UnpackMesh(blob.data(), blob.size(), m, error))
@@ -565,47 +620,50 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
         gathered.push_back(std::move(m));
       }
       next = paraadapt::MergeByGlobalId(gathered);
-    } else {
+    }
+    else
+    {
       SendBlob(c, paraadapt::PackMesh(work.interface), 0);
       work.interface = TetMesh();
     }
     int nextParts = 0;
-    if (rank == 0) {
+    if (rank == 0)
+    {
       stats.interfaceTets = next.NumberOfTets();
-      if (next.NumberOfTets() > 0) {
+      if (next.NumberOfTets() > 0)
+      {
         const std::vector<double> density =
-            paraadapt::ComputeTetWork(next, paraadapt::WorkMode::Density);
+          paraadapt::ComputeTetWork(next, paraadapt::WorkMode::Density);
         double estimate = 0.0;
         for (const double d : density)
           estimate += d;
-        estimate *=
-            6.0 * std::sqrt(2.0); // unit regular tets per unit of density
-        nextParts =
-            paraadapt::PartsForLevel(estimate, options.minTetsPerPart, parts);
-        if (level + 1 >= options.maxLevels ||
-            next.NumberOfTets() >= 0.9 * stats.domainTets)
+        estimate *= 6.0 * std::sqrt(2.0); // unit regular tets per unit of density
+        nextParts = paraadapt::PartsForLevel(estimate, options.minTetsPerPart, parts);
+        if (level + 1 >= options.maxLevels || next.NumberOfTets() >= 0.9 * stats.domainTets)
           nextParts = 1; // the last level, or an interface that does not shrink
-        nextParts = static_cast<int>(
-            std::min<long long>(nextParts, next.NumberOfTets()));
+        nextParts = static_cast<int>(std::min<long long>(nextParts, next.NumberOfTets()));
       }
       stats.seconds = Now() - levelStart;
       levels.push_back(stats);
-      if (this->Verbosity > 0) {
+      if (this->Verbosity > 0)
+      {
         std::printf("level %d: %d parts on %d cores, %lld tets in, %lld "
                     "finished (%lld in all), "
                     "%lld in the interface, %.2f s\n",
-                    level, stats.parts, stats.cores,
-                    static_cast<long long>(stats.domainTets),
-                    static_cast<long long>(stats.finishedTets),
-                    static_cast<long long>(stats.totalFinished),
-                    static_cast<long long>(stats.interfaceTets), stats.seconds);
+          level,
+          stats.parts,
+          stats.cores,
+          static_cast<long long>(stats.domainTets),
+          static_cast<long long>(stats.finishedTets),
+          static_cast<long long>(stats.totalFinished),
+          static_cast<long long>(stats.interfaceTets),
+          stats.seconds);
         std::fflush(stdout);
       }
     }
     if (c)
       c->Broadcast(&nextParts, 1, 0);
-    this->UpdateProgress(
-        std::min(0.95, level / static_cast<double>(options.maxLevels)));
+    this->UpdateProgress(std::min(0.95, level / static_cast<double>(options.maxLevels)));
     if (nextParts == 0)
       break;
     levelStart = Now();
@@ -613,25 +671,27 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
 
     // Rank 0 partitions the interface and deals the parts out: part p to rank p
     // R / parts.
-    if (rank == 0) {
+    if (rank == 0)
+    {
       std::vector<TetMesh> pieces;
       if (parts == 1)
         pieces.push_back(std::move(next));
-      else {
+      else
+      {
         paraadapt::HilbertRenumber(next);
         next.BuildAdjacency();
-        const std::vector<double> weights =
-            paraadapt::ComputeTetWork(next, options.workMode);
+        const std::vector<double> weights = paraadapt::ComputeTetWork(next, options.workMode);
         paraadapt::PartitionResult partition;
-        if (!paraadapt::PartitionTets(next, weights, parts,
-                                      paraadapt::PartitionMethod::BFSRestart,
-                                      partition)) {
+        if (!paraadapt::PartitionTets(
+              next, weights, parts, paraadapt::PartitionMethod::BFSRestart, partition))
+        {
           // Cannot happen with a valid interface; one part is always possible.
           vtkWarningMacro(<< "level " << level + 1 << ": " << partition.error
                           << "; one part instead");
           parts = 1;
           pieces.push_back(std::move(next));
-        } else
+        }
+        else
           pieces = paraadapt::ExtractParts(next, partition.part, parts);
       }
       next = TetMesh();
@@ -640,22 +700,28 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
         ++counts[static_cast<long long>(p) * ranks / parts];
       for (int r = 1; r < ranks; ++r)
         c->Send(&counts[r], 1, r, SizeTag);
-      for (int p = 0; p < parts; ++p) {
-        const int to =
-            static_cast<int>(static_cast<long long>(p) * ranks / parts);
-        if (to == 0) {
+      for (int p = 0; p < parts; ++p)
+      {
+        const int to = static_cast<int>(static_cast<long long>(p) * ranks / parts);
+        if (to == 0)
+        {
           myParts.push_back(std::move(pieces[p]));
           myIds.push_back(p);
-        } else {
+        }
+        else
+        {
           c->Send(&p, 1, to, SizeTag);
           SendBlob(c, paraadapt::PackMesh(pieces[p]), to);
         }
         pieces[p] = TetMesh();
       }
-    } else {
+    }
+    else
+    {
       int count = 0;
       c->Receive(&count, 1, 0, SizeTag);
-      for (int k = 0; k < count; ++k) {
+      for (int k = 0; k < count; ++k)
+      {
         int id = 0;
         c->Receive(&id, 1, 0, SizeTag);
         const std::vector<char> blob = ReceiveBlob(c, 0);
@@ -672,55 +738,74 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
 
   // ---- the .pvtu, last, naming every piece of every rank ----
   std::vector<std::string> all = written;
-  if (!failed && c) {
+  if (!failed && c)
+  {
     std::string mine;
-    for (const std::string &name : written)
+    for (const std::string& name : written)
       mine += name + "\n";
     std::vector<char> blob(mine.begin(), mine.end());
-    if (rank == 0) {
-      for (int r = 1; r < ranks; ++r) {
+    if (rank == 0)
+    {
+      for (int r = 1; r < ranks; ++r)
+      {
         const std::vector<char> theirs = ReceiveBlob(c, r);
         std::istringstream lines(std::string(theirs.begin(), theirs.end()));
         for (std::string line; std::getline(lines, line);)
           if (!line.empty())
             all.push_back(line);
       }
-    } else
+    }
+    else
       SendBlob(c, blob, 0);
   }
-  if (!failed && rank == 0) {
+  if (!failed && rank == 0)
+  {
     std::sort(all.begin(), all.end());
-    for (const std::string &name : all) {
-      const std::string path =
-          (directory.empty() ? std::string() : directory + "/") + name;
-      if (!vtksys::SystemTools::FileExists(path)) {
-        error = "piece " + path + " is missing";
+    for (const std::string& name : all)
+      if (!vtksys::SystemTools::FileExists(scratchDir + "/" + name))
+      {
+        error = "piece " + scratchDir + "/" + name + " is missing";
         break;
       }
-    }
+    // Every piece is there: they replace the previous output's, then the .pvtu.
+    if (error.empty() && !vtksys::SystemTools::MakeDirectory(pieceDir))
+      error = "cannot create " + pieceDir;
+    for (std::size_t i = 0; error.empty() && i < all.size(); ++i)
+      if (std::rename((scratchDir + "/" + all[i]).c_str(), (pieceDir + "/" + all[i]).c_str()) != 0)
+        error = "cannot move " + all[i] + " to " + pieceDir;
     if (error.empty())
-      WriteSummary(pvtu, all, error);
+    {
+      removeOurPieces(pieceDir, all);
+      RemoveEmptyDirectory(scratchDir);
+      std::vector<std::string> sources;
+      for (const std::string& name : all)
+        sources.push_back(stem + "/" + name);
+      WriteSummary(pvtu, sources, error);
+    }
   }
   failed = failed || AnyRank(!error.empty(), c);
-  if (failed) {
+  if (failed)
+  {
     if (!error.empty())
       vtkErrorMacro(<< error);
-    for (const std::string &name :
-         written) // this run's pieces, not the user's files
-      vtksys::SystemTools::RemoveFile(
-          (directory.empty() ? std::string() : directory + "/") + name);
+    if (rank == 0)
+    {
+      // This run's pieces, never the user's files.
+      removeOurPieces(scratchDir, {});
+      RemoveEmptyDirectory(scratchDir);
+    }
     return 0;
   }
 
   // ---- outputs ----
-  if (this->OutputMesh && !written.empty()) {
+  if (this->OutputMesh && !written.empty())
+  {
     vtkNew<vtkAppendFilter> append;
     append->MergePointsOn();
-    for (const std::string &name : written) {
+    for (const std::string& name : written)
+    {
       vtkNew<vtkXMLUnstructuredGridReader> reader;
-      reader->SetFileName(
-          ((directory.empty() ? std::string() : directory + "/") + name)
-              .c_str());
+      reader->SetFileName((pieceDir + "/" + name).c_str());
       reader->Update();
       vtkNew<vtkUnstructuredGrid> piece;
       piece->ShallowCopy(reader->GetOutput());
@@ -729,40 +814,42 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
     append->Update();
     output->ShallowCopy(append->GetOutput());
   }
-  if (rank == 0) {
-    const char *names[] = {"level",
-                           "percent_done",
-                           "parts",
-                           "cores",
-                           "domain_tets",
-                           "interface_tets",
-                           "finished_tets",
-                           "inserted_tets",
-                           "seconds",
-                           "elements_per_second",
-                           "elements_per_second_per_core",
-                           "slowest_part_seconds"};
+  if (rank == 0)
+  {
+    const char* names[] = { "level",
+      "percent_done",
+      "parts",
+      "cores",
+      "domain_tets",
+      "interface_tets",
+      "finished_tets",
+      "inserted_tets",
+      "seconds",
+      "elements_per_second",
+      "elements_per_second_per_core",
+      "slowest_part_seconds" };
     std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
-    for (const char *name : names) {
+    for (const char* name : names)
+    {
       columns.push_back(vtkSmartPointer<vtkDoubleArray>::New());
       columns.back()->SetName(name);
       table->AddColumn(columns.back());
     }
-    for (const paraadapt::LevelStats &s : levels) {
+    for (const paraadapt::LevelStats& s : levels)
+    {
       const double rate = s.finishedTets / std::max(s.seconds, 1e-9);
-      const double row[] = {double(s.level),
-                            100.0 * s.totalFinished /
-                                std::max<long long>(totalFinished, 1),
-                            double(s.parts),
-                            double(s.cores),
-                            double(s.domainTets),
-                            double(s.interfaceTets),
-                            double(s.finishedTets),
-                            double(s.totalFinished),
-                            s.seconds,
-                            rate,
-                            rate / std::max(s.cores, 1),
-                            s.slowestPartSeconds};
+      const double row[] = { double(s.level),
+        100.0 * s.totalFinished / std::max<long long>(totalFinished, 1),
+        double(s.parts),
+        double(s.cores),
+        double(s.domainTets),
+        double(s.interfaceTets),
+        double(s.finishedTets),
+        double(s.totalFinished),
+        s.seconds,
+        rate,
+        rate / std::max(s.cores, 1),
+        s.slowestPartSeconds };
       for (std::size_t k = 0; k < columns.size(); ++k)
         columns[k]->InsertNextValue(row[k]);
     }
@@ -770,23 +857,22 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation *,
   vtkNew<vtkStringArray> summary;
   summary->SetName("parallel adapt report");
   std::ostringstream text;
-  text << totalFinished << " tets in " << levels.size() << " levels, "
-       << Now() - start << " s, " << ranks << " ranks x " << threads
-       << " threads; written to " << pvtu;
+  text << totalFinished << " tets in " << levels.size() << " levels, " << Now() - start << " s, "
+       << ranks << " ranks x " << threads << " threads; written to " << pvtu;
   summary->InsertNextValue(text.str());
   output->GetFieldData()->AddArray(summary);
   this->UpdateProgress(1.0);
   return 1;
 }
 
-void vtkParallelAdaptFilter::PrintSelf(ostream &os, vtkIndent indent) {
+void vtkParallelAdaptFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n"
      << indent << "Overwrite: " << this->Overwrite << "\n"
      << indent << "ThreadsPerRank: " << this->ThreadsPerRank << "\n"
      << indent << "MinimumTetsPerPart: " << this->MinimumTetsPerPart << "\n"
-     << indent << "MaximumNumberOfLevels: " << this->MaximumNumberOfLevels
-     << "\n"
+     << indent << "MaximumNumberOfLevels: " << this->MaximumNumberOfLevels << "\n"
      << indent << "CavityCorrection: " << this->CavityCorrection << "\n"
      << indent << "OutputMesh: " << this->OutputMesh << "\n"
      << indent << "Verbosity: " << this->Verbosity << "\n";

@@ -42,12 +42,12 @@
 class vtkMultiProcessController;
 class vtkTable;
 
-class PARAADAPTFILTERSCORE_EXPORT vtkParallelAdaptFilter
-    : public vtkUnstructuredGridAlgorithm {
+class PARAADAPTFILTERSCORE_EXPORT vtkParallelAdaptFilter : public vtkUnstructuredGridAlgorithm
+{
 public:
-  static vtkParallelAdaptFilter *New();
+  static vtkParallelAdaptFilter* New();
   vtkTypeMacro(vtkParallelAdaptFilter, vtkUnstructuredGridAlgorithm);
-  void PrintSelf(ostream &os, vtkIndent indent) override;
+  void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
   /// The output .pvtu (required).
@@ -118,24 +118,23 @@ public:
 
   ///@{
   /// The controller (the global one by default).
-  void SetController(vtkMultiProcessController *);
+  void SetController(vtkMultiProcessController*);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
   /// The per-level table (output port 1).
-  vtkTable *GetLevelTable();
+  vtkTable* GetLevelTable();
 
 protected:
   vtkParallelAdaptFilter();
   ~vtkParallelAdaptFilter() override;
 
-  int FillOutputPortInformation(int port, vtkInformation *info) override;
-  int RequestData(vtkInformation *, vtkInformationVector **,
-                  vtkInformationVector *) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
-  vtkParallelAdaptFilter(const vtkParallelAdaptFilter &) = delete;
-  void operator=(const vtkParallelAdaptFilter &) = delete;
+  vtkParallelAdaptFilter(const vtkParallelAdaptFilter&) = delete;
+  void operator=(const vtkParallelAdaptFilter&) = delete;
 
   std::string FileName;
   bool Overwrite = false;
@@ -150,7 +149,7 @@ private:
   double RidgeAngle = 45.0;
   int NumberOfPasses = 12;
   int Verbosity = 0;
-  vtkMultiProcessController *Controller = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
 };
 
 #endif

@@ -9,7 +9,8 @@
 
 #include <vector>
 
-namespace paraadapt {
+namespace paraadapt
+{
 /// The reference of the triangles ExtractTets puts on the faces between kept
 /// and dropped tets: the faces of the cut, which the remesher must not touch.
 /// Medit references are >= 0, so a negative one cannot clash with a surface.
@@ -20,23 +21,24 @@ constexpr int ConstrainedFaceRef = -1;
 /// ConstrainedFaceRef faces (against finished pieces) stay frozen for good.
 constexpr int CutFaceRef = -2;
 /// Every negative reference is constrained: no operation touches the face.
-constexpr bool IsConstrainedRef(int ref) { return ref < 0; }
+constexpr bool IsConstrainedRef(int ref)
+{
+  return ref < 0;
+}
 
 /// Per tet slot, 1 for the live tets with a vertex that tets of several parts
 /// share (the level-(k+1) domain), else 0. Tets with a negative part (holes,
 /// unassigned tets) are neither kept nor counted. O(capacity + points).
-std::vector<char> InterfaceTets(const TetMesh &mesh,
-                                const std::vector<int> &part);
+std::vector<char> InterfaceTets(const TetMesh& mesh, const std::vector<int>& part);
 
 /// The two steps of InterfaceTets, for callers that complete the point flags
 /// across processes in between: per point, 1 when live tets of several parts
 /// (>= 0) use it, and in `firstPart` (if given) the first part seen (-1: none).
-std::vector<char> PointsOfSeveralParts(const TetMesh &mesh,
-                                       const std::vector<int> &part,
-                                       std::vector<int> *firstPart);
+std::vector<char> PointsOfSeveralParts(const TetMesh& mesh,
+  const std::vector<int>& part,
+  std::vector<int>* firstPart);
 /// Per tet slot, 1 for the live tets with a flagged vertex.
-std::vector<char> TetsTouchingPoints(const TetMesh &mesh,
-                                     const std::vector<char> &pointFlag);
+std::vector<char> TetsTouchingPoints(const TetMesh& mesh, const std::vector<char>& pointFlag);
 
 /**
  * A new mesh of the live tets with keep[t] != 0, in their order (so a tet
@@ -58,16 +60,19 @@ std::vector<char> TetsTouchingPoints(const TetMesh &mesh,
  * new tet. Needs the source adjacency. O(capacity + points) for the flags,
  * otherwise proportional to the kept part and its boundary.
  */
-TetMesh ExtractTets(const TetMesh &mesh, const std::vector<char> &keep,
-                    std::vector<Index> *oldTetOfNew,
-                    int constrainedRef = ConstrainedFaceRef,
-                    const std::vector<char> *cutFaces = nullptr);
+TetMesh ExtractTets(const TetMesh& mesh,
+  const std::vector<char>& keep,
+  std::vector<Index>* oldTetOfNew,
+  int constrainedRef = ConstrainedFaceRef,
+  const std::vector<char>* cutFaces = nullptr);
 
 /// Both sides of the split: the interface tets (InterfaceTets) and the
 /// completed ones, each through ExtractTets with `constrainedRef`.
-void SplitByInterface(const TetMesh &mesh, const std::vector<int> &part,
-                      TetMesh &interfaceMesh, TetMesh &completed,
-                      int constrainedRef = ConstrainedFaceRef);
+void SplitByInterface(const TetMesh& mesh,
+  const std::vector<int>& part,
+  TetMesh& interfaceMesh,
+  TetMesh& completed,
+  int constrainedRef = ConstrainedFaceRef);
 } // namespace paraadapt
 
 #endif

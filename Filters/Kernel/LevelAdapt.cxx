@@ -18,23 +18,29 @@
 #include <unordered_map>
 #include <unordered_set>
 
-namespace paraadapt {
-namespace {
-double Now() {
+namespace paraadapt
+{
+namespace
+{
+double Now()
+{
   using Clock = std::chrono::steady_clock;
   return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
 }
 
 using FaceKey = std::array<Index, 3>;
 
-FaceKey SortedFace(const Index *v) {
-  FaceKey k = {v[0], v[1], v[2]};
+FaceKey SortedFace(const Index* v)
+{
+  FaceKey k = { v[0], v[1], v[2] };
   std::sort(k.begin(), k.end());
   return k;
 }
 
-struct FaceKeyHash {
-  std::size_t operator()(const FaceKey &k) const {
+struct FaceKeyHash
+{
+  std::size_t operator()(const FaceKey& k) const
+  {
     std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
     h ^= static_cast<std::uint64_t>(k[1]) + 0x7F4A7C15ULL + (h << 6) + (h >> 2);
     h ^= static_cast<std::uint64_t>(k[2]) + 0x165667B1ULL + (h << 6) + (h >> 2);
@@ -44,14 +50,16 @@ struct FaceKeyHash {
 
 /// +1 or -1: the cyclic order of `v` against the sorted key (even or odd
 /// permutation).
-int Parity(const Index *v) {
+int Parity(const Index* v)
+{
   int inversions = (v[0] > v[1]) + (v[0] > v[2]) + (v[1] > v[2]);
   return inversions % 2 == 0 ? 1 : -1;
 }
 
-constexpr int TetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
 
-SymTensor MidMetric(const SymTensor &a, const SymTensor &b) {
+SymTensor MidMetric(const SymTensor& a, const SymTensor& b)
+{
   const SymTensor la = MetricLog(a), lb = MetricLog(b);
   SymTensor mean;
   for (int i = 0; i < 6; ++i)
@@ -60,11 +68,12 @@ SymTensor MidMetric(const SymTensor &a, const SymTensor &b) {
 }
 } // namespace
 
-std::vector<TetMesh> ExtractParts(const TetMesh &mesh,
-                                  const std::vector<int> &part, int parts) {
+std::vector<TetMesh> ExtractParts(const TetMesh& mesh, const std::vector<int>& part, int parts)
+{
   std::vector<TetMesh> out(static_cast<std::size_t>(parts));
   std::vector<char> keep(mesh.TetCapacity(), 0);
-  for (int k = 0; k < parts; ++k) {
+  for (int k = 0; k < parts; ++k)
+  {
     for (Index t = 0; t < mesh.TetCapacity(); ++t)
       keep[t] = mesh.IsTetAlive(t) && part[t] == k;
     out[k] = ExtractTets(mesh, keep, nullptr, CutFaceRef);
@@ -73,15 +82,16 @@ std::vector<TetMesh> ExtractParts(const TetMesh &mesh,
   return out;
 }
 
-void DropMirroredTriangles(TetMesh &mesh) {
+void DropMirroredTriangles(TetMesh& mesh)
+{
   std::unordered_map<FaceKey, int, FaceKeyHash> constrainedParity;
   for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
     if (mesh.IsTriangleAlive(s) && IsConstrainedRef(mesh.triRefs[s]))
-      constrainedParity[SortedFace(mesh.Triangle(s))] =
-          Parity(mesh.Triangle(s));
+      constrainedParity[SortedFace(mesh.Triangle(s))] = Parity(mesh.Triangle(s));
   if (constrainedParity.empty())
     return;
-  for (Index s = 0; s < mesh.TriangleCapacity(); ++s) {
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+  {
     if (!mesh.IsTriangleAlive(s) || IsConstrainedRef(mesh.triRefs[s]))
       continue;
     const auto it = constrainedParity.find(SortedFace(mesh.Triangle(s)));
@@ -90,20 +100,23 @@ void DropMirroredTriangles(TetMesh &mesh) {
   }
 }
 
-std::vector<char> NextInterfaceTets(const TetMesh &part,
-                                    const RemeshOptions &options,
-                                    bool cavityCorrection) {
+std::vector<char> NextInterfaceTets(const TetMesh& part,
+  const RemeshOptions& options,
+  bool cavityCorrection)
+{
   std::vector<char> onCut(part.NumberOfPoints(), 0);
   bool anyCut = false;
-  for (Index s = 0; s < part.TriangleCapacity(); ++s) {
-    if (part.IsTriangleAlive(s) && part.triRefs[s] == CutFaceRef) {
-      const Index *v = part.Triangle(s);
+  for (Index s = 0; s < part.TriangleCapacity(); ++s)
+  {
+    if (part.IsTriangleAlive(s) && part.triRefs[s] == CutFaceRef)
+    {
+      const Index* v = part.Triangle(s);
       onCut[v[0]] = onCut[v[1]] = onCut[v[2]] = 1;
       anyCut = true;
     }
   }
-  std::vector<char> keep = anyCut ? TetsTouchingPoints(part, onCut)
-                                  : std::vector<char>(part.TetCapacity(), 0);
+  std::vector<char> keep =
+    anyCut ? TetsTouchingPoints(part, onCut) : std::vector<char>(part.TetCapacity(), 0);
   if (!anyCut || !cavityCorrection)
     return keep;
 
@@ -113,30 +126,31 @@ std::vector<char> NextInterfaceTets(const TetMesh &part,
   std::unordered_set<std::uint64_t> seen;
   CavityOperator cavity;
   cavity.Attach(part);
-  for (Index t = 0; t < part.TetCapacity(); ++t) {
+  for (Index t = 0; t < part.TetCapacity(); ++t)
+  {
     if (!keep[t])
       continue;
-    const Index *v = part.Tet(t);
-    for (const auto &e : TetEdges) {
-      const Index a = std::min(v[e[0]], v[e[1]]),
-                  b = std::max(v[e[0]], v[e[1]]);
-      if (!seen.insert((static_cast<std::uint64_t>(a) << 32) |
-                       static_cast<std::uint64_t>(b))
-               .second)
+    const Index* v = part.Tet(t);
+    for (const auto& e : TetEdges)
+    {
+      const Index a = std::min(v[e[0]], v[e[1]]), b = std::max(v[e[0]], v[e[1]]);
+      if (!seen.insert((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b))
+             .second)
         continue;
       const SymTensor ma = part.Metric(a), mb = part.Metric(b);
-      const double length =
-          EdgeLength(part.PointPtr(a), part.PointPtr(b), ma, mb);
-      if (length < options.collapseLength) {
+      const double length = EdgeLength(part.PointPtr(a), part.PointPtr(b), ma, mb);
+      if (length < options.collapseLength)
+      {
         grownBall[a] = grownBall[b] = 1;
-      } else if (length > options.splitLength) {
+      }
+      else if (length > options.splitLength)
+      {
         const Point3 pa = part.Point(a), pb = part.Point(b);
-        const double mid[3] = {0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]),
-                               0.5 * (pa[2] + pb[2])};
-        if (cavity.BuildEdgeCavity(part, mid, MidMetric(ma, mb), a, b, t) ==
-            CavityState::Ok)
-          cavityTets.insert(cavityTets.end(), cavity.Tets().begin(),
-                            cavity.Tets().end());
+        const double mid[3] = {
+          0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])
+        };
+        if (cavity.BuildEdgeCavity(part, mid, MidMetric(ma, mb), a, b, t) == CavityState::Ok)
+          cavityTets.insert(cavityTets.end(), cavity.Tets().begin(), cavity.Tets().end());
         else
           grownBall[a] = grownBall[b] = 1;
       }
@@ -150,46 +164,50 @@ std::vector<char> NextInterfaceTets(const TetMesh &part,
   return keep;
 }
 
-void CanonicalOrder(TetMesh &mesh) {
+void CanonicalOrder(TetMesh& mesh)
+{
   mesh.Compact();
   // Points along the Hilbert curve, ties by coordinates.
   const std::vector<std::uint64_t> keys = HilbertKeys(mesh.coords);
   std::vector<Index> points(mesh.NumberOfPoints());
   std::iota(points.begin(), points.end(), Index(0));
-  std::sort(points.begin(), points.end(), [&](Index a, Index b) {
-    if (keys[a] != keys[b])
-      return keys[a] < keys[b];
-    return mesh.Point(a) < mesh.Point(b);
-  });
+  std::sort(points.begin(),
+    points.end(),
+    [&](Index a, Index b)
+    {
+      if (keys[a] != keys[b])
+        return keys[a] < keys[b];
+      return mesh.Point(a) < mesh.Point(b);
+    });
   RenumberPoints(mesh, points);
   // Tets and triangles by their sorted vertices, then their refs.
-  auto sortedTet = [&](Index t) {
-    std::array<Index, 5> k = {mesh.Tet(t)[0], mesh.Tet(t)[1], mesh.Tet(t)[2],
-                              mesh.Tet(t)[3], 0};
+  auto sortedTet = [&](Index t)
+  {
+    std::array<Index, 5> k = { mesh.Tet(t)[0], mesh.Tet(t)[1], mesh.Tet(t)[2], mesh.Tet(t)[3], 0 };
     std::sort(k.begin(), k.begin() + 4);
     k[4] = mesh.tetRefs[t];
     return k;
   };
   std::vector<Index> tets(mesh.TetCapacity());
   std::iota(tets.begin(), tets.end(), Index(0));
-  std::sort(tets.begin(), tets.end(),
-            [&](Index a, Index b) { return sortedTet(a) < sortedTet(b); });
+  std::sort(
+    tets.begin(), tets.end(), [&](Index a, Index b) { return sortedTet(a) < sortedTet(b); });
   mesh.PermuteTets(tets);
   std::vector<Index> triangles(mesh.TriangleCapacity());
   std::iota(triangles.begin(), triangles.end(), Index(0));
-  auto sortedTriangle = [&](Index s) {
+  auto sortedTriangle = [&](Index s)
+  {
     const FaceKey f = SortedFace(mesh.Triangle(s));
-    return std::array<Index, 5>{f[0], f[1], f[2], mesh.triRefs[s],
-                                Parity(mesh.Triangle(s))};
+    return std::array<Index, 5>{ f[0], f[1], f[2], mesh.triRefs[s], Parity(mesh.Triangle(s)) };
   };
-  std::sort(triangles.begin(), triangles.end(), [&](Index a, Index b) {
-    return sortedTriangle(a) < sortedTriangle(b);
-  });
+  std::sort(triangles.begin(),
+    triangles.end(),
+    [&](Index a, Index b) { return sortedTriangle(a) < sortedTriangle(b); });
   std::vector<Index> vertices(mesh.triVertices.size());
   std::vector<int> refs(mesh.triRefs.size());
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    std::copy_n(mesh.triVertices.begin() + 3 * triangles[i], 3,
-                vertices.begin() + 3 * i);
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+  {
+    std::copy_n(mesh.triVertices.begin() + 3 * triangles[i], 3, vertices.begin() + 3 * i);
     refs[i] = mesh.triRefs[triangles[i]];
   }
   mesh.triVertices.swap(vertices);
@@ -197,45 +215,52 @@ void CanonicalOrder(TetMesh &mesh) {
   mesh.BuildAdjacency();
 }
 
-GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part) {
+GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part)
+{
   if (level < 1 || level >= 128 || part < 0 || part >= (1 << 16))
-    throw std::invalid_argument(
-        "NewPointIdBase: level in [1, 127], part in [0, 65535]");
-  const std::uint64_t block = (static_cast<std::uint64_t>(level - 1) << 16) |
-                              static_cast<std::uint64_t>(part);
+    throw std::invalid_argument("NewPointIdBase: level in [1, 127], part in [0, 65535]");
+  const std::uint64_t block =
+    (static_cast<std::uint64_t>(level - 1) << 16) | static_cast<std::uint64_t>(part);
   return firstNewId + static_cast<GlobalId>(block << 32);
 }
 
-bool AdaptPart(TetMesh &part, const LevelAdaptOptions &options, int level,
-               int partIndex, PartOutcome &outcome, std::string &error) {
+bool AdaptPart(TetMesh& part,
+  const LevelAdaptOptions& options,
+  int level,
+  int partIndex,
+  PartOutcome& outcome,
+  std::string& error)
+{
   const double start = Now();
   outcome = PartOutcome();
-  if (part.pointGlobalIds.size() !=
-      static_cast<std::size_t>(part.NumberOfPoints())) {
+  if (part.pointGlobalIds.size() != static_cast<std::size_t>(part.NumberOfPoints()))
+  {
     error = "part " + std::to_string(partIndex) + " has no point global ids";
     return false;
   }
   CanonicalOrder(part); // the remesher depends on the order; the part, not its
                         // origin, decides
   outcome.remesh = Remesh(part, options.remesh);
-  if (!outcome.remesh.ok) {
-    error = "part " + std::to_string(partIndex) + " of level " +
-            std::to_string(level) + ": " + outcome.remesh.error;
+  if (!outcome.remesh.ok)
+  {
+    error = "part " + std::to_string(partIndex) + " of level " + std::to_string(level) + ": " +
+      outcome.remesh.error;
     outcome.finished = std::move(part);
     return false;
   }
   GlobalId next = NewPointIdBase(options.firstNewId, level, partIndex);
-  for (GlobalId &id : part.pointGlobalIds)
+  for (GlobalId& id : part.pointGlobalIds)
     if (id < 0)
       id = next++;
 
-  std::vector<char> keep =
-      NextInterfaceTets(part, options.remesh, options.cavityCorrection);
-  const bool anyInterface =
-      std::any_of(keep.begin(), keep.end(), [](char k) { return k != 0; });
-  if (!anyInterface) {
+  std::vector<char> keep = NextInterfaceTets(part, options.remesh, options.cavityCorrection);
+  const bool anyInterface = std::any_of(keep.begin(), keep.end(), [](char k) { return k != 0; });
+  if (!anyInterface)
+  {
     outcome.finished = std::move(part);
-  } else {
+  }
+  else
+  {
     outcome.interface = ExtractTets(part, keep, nullptr, ConstrainedFaceRef);
     for (Index t = 0; t < part.TetCapacity(); ++t)
       keep[t] = part.IsTetAlive(t) && !keep[t];
@@ -248,15 +273,15 @@ bool AdaptPart(TetMesh &part, const LevelAdaptOptions &options, int level,
   return true;
 }
 
-TetMesh MergeByGlobalId(std::vector<TetMesh> &pieces) {
+TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces)
+{
   TetMesh out;
   std::size_t points = 0, tets = 0;
   bool metric = true;
-  for (const TetMesh &piece : pieces) {
-    if (piece.pointGlobalIds.size() !=
-        static_cast<std::size_t>(piece.NumberOfPoints()))
-      throw std::invalid_argument(
-          "MergeByGlobalId: every piece needs point global ids");
+  for (const TetMesh& piece : pieces)
+  {
+    if (piece.pointGlobalIds.size() != static_cast<std::size_t>(piece.NumberOfPoints()))
+      throw std::invalid_argument("MergeByGlobalId: every piece needs point global ids");
     points += piece.NumberOfPoints();
     tets += piece.NumberOfTets();
     metric = metric && piece.HasMetric();
@@ -266,39 +291,42 @@ TetMesh MergeByGlobalId(std::vector<TetMesh> &pieces) {
   out.coords.reserve(3 * points);
   out.tetVertices.reserve(4 * tets);
   out.tetRefs.reserve(tets);
-  struct Tri {
+  struct Tri
+  {
     Index v[3];
     int ref;
   };
   std::vector<Tri> triangles;
-  for (TetMesh &piece : pieces) {
+  for (TetMesh& piece : pieces)
+  {
     std::vector<Index> local(piece.NumberOfPoints());
-    for (Index p = 0; p < piece.NumberOfPoints(); ++p) {
-      const auto inserted =
-          merged.emplace(piece.pointGlobalIds[p], out.NumberOfPoints());
-      if (inserted.second) {
-        out.coords.insert(out.coords.end(), piece.coords.begin() + 3 * p,
-                          piece.coords.begin() + 3 * p + 3);
+    for (Index p = 0; p < piece.NumberOfPoints(); ++p)
+    {
+      const auto inserted = merged.emplace(piece.pointGlobalIds[p], out.NumberOfPoints());
+      if (inserted.second)
+      {
+        out.coords.insert(
+          out.coords.end(), piece.coords.begin() + 3 * p, piece.coords.begin() + 3 * p + 3);
         out.pointGlobalIds.push_back(piece.pointGlobalIds[p]);
         if (metric)
-          out.metric.insert(out.metric.end(), piece.metric.begin() + 6 * p,
-                            piece.metric.begin() + 6 * p + 6);
+          out.metric.insert(
+            out.metric.end(), piece.metric.begin() + 6 * p, piece.metric.begin() + 6 * p + 6);
       }
       local[p] = inserted.first->second;
     }
-    for (Index t = 0; t < piece.TetCapacity(); ++t) {
+    for (Index t = 0; t < piece.TetCapacity(); ++t)
+    {
       if (!piece.IsTetAlive(t))
         continue;
-      const Index *v = piece.Tet(t);
-      out.AddTet(local[v[0]], local[v[1]], local[v[2]], local[v[3]],
-                 piece.tetRefs[t]);
+      const Index* v = piece.Tet(t);
+      out.AddTet(local[v[0]], local[v[1]], local[v[2]], local[v[3]], piece.tetRefs[t]);
     }
-    for (Index s = 0; s < piece.TriangleCapacity(); ++s) {
+    for (Index s = 0; s < piece.TriangleCapacity(); ++s)
+    {
       if (!piece.IsTriangleAlive(s))
         continue;
-      const Index *v = piece.Triangle(s);
-      triangles.push_back(
-          {{local[v[0]], local[v[1]], local[v[2]]}, piece.triRefs[s]});
+      const Index* v = piece.Triangle(s);
+      triangles.push_back({ { local[v[0]], local[v[1]], local[v[2]] }, piece.triRefs[s] });
     }
     piece.Clear();
     piece = TetMesh();
@@ -307,28 +335,28 @@ TetMesh MergeByGlobalId(std::vector<TetMesh> &pieces) {
 
   // Faces that are interior now: their cut (negative) triangles go.
   std::unordered_set<FaceKey, FaceKeyHash> interior;
-  for (Index t = 0; t < out.TetCapacity(); ++t) {
-    for (int f = 0; f < 4; ++f) {
-      if (out.tetNeighbors[4 * t + f] == InvalidIndex ||
-          out.tetNeighbors[4 * t + f] / 4 < t)
+  for (Index t = 0; t < out.TetCapacity(); ++t)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      if (out.tetNeighbors[4 * t + f] == InvalidIndex || out.tetNeighbors[4 * t + f] / 4 < t)
         continue;
-      const Index *v = out.Tet(t);
-      const Index face[3] = {v[TetMesh::FaceVertex(f, 0)],
-                             v[TetMesh::FaceVertex(f, 1)],
-                             v[TetMesh::FaceVertex(f, 2)]};
+      const Index* v = out.Tet(t);
+      const Index face[3] = {
+        v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)], v[TetMesh::FaceVertex(f, 2)]
+      };
       interior.insert(SortedFace(face));
     }
   }
-  std::unordered_set<FaceKey, FaceKeyHash>
-      kept; // key with the parity and sign folded in
-  for (const Tri &tri : triangles) {
+  std::unordered_set<FaceKey, FaceKeyHash> kept; // key with the parity and sign folded in
+  for (const Tri& tri : triangles)
+  {
     FaceKey key = SortedFace(tri.v);
     if (IsConstrainedRef(tri.ref) && interior.count(key))
       continue;
     // One triangle per face, orientation and kind (constrained or surface).
     FaceKey tagged = key;
-    tagged[0] = 4 * key[0] + (Parity(tri.v) > 0 ? 0 : 1) +
-                (IsConstrainedRef(tri.ref) ? 2 : 0);
+    tagged[0] = 4 * key[0] + (Parity(tri.v) > 0 ? 0 : 1) + (IsConstrainedRef(tri.ref) ? 2 : 0);
     if (!kept.insert(tagged).second)
       continue;
     out.AddTriangle(tri.v[0], tri.v[1], tri.v[2], tri.ref);
@@ -336,9 +364,11 @@ TetMesh MergeByGlobalId(std::vector<TetMesh> &pieces) {
   return out;
 }
 
-int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous) {
+int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous)
+{
   int parts = std::max(1, previous);
-  if (minTetsPerPart > 0.0) {
+  if (minTetsPerPart > 0.0)
+  {
     const double fit = std::floor(estimatedTets / minTetsPerPart);
     if (fit < parts)
       parts = std::max(1, static_cast<int>(fit));
@@ -346,10 +376,11 @@ int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous) {
   return parts;
 }
 
-void ParallelForEach(int count, int threads,
-                     const std::function<void(int)> &task) {
+void ParallelForEach(int count, int threads, const std::function<void(int)>& task)
+{
   threads = std::max(1, std::min(threads, count));
-  if (threads == 1) {
+  if (threads == 1)
+  {
     for (int i = 0; i < count; ++i)
       task(i);
     return;
@@ -357,11 +388,16 @@ void ParallelForEach(int count, int threads,
   std::atomic<int> next(0);
   std::exception_ptr failure;
   std::mutex failureMutex;
-  auto worker = [&]() {
-    for (int i = next++; i < count; i = next++) {
-      try {
+  auto worker = [&]()
+  {
+    for (int i = next++; i < count; i = next++)
+    {
+      try
+      {
         task(i);
-      } catch (...) {
+      }
+      catch (...)
+      {
         std::lock_guard<std::mutex> lock(failureMutex);
         if (!failure)
           failure = std::current_exception();
@@ -371,35 +407,38 @@ void ParallelForEach(int count, int threads,
   std::vector<std::thread> pool;
   for (int k = 0; k < threads; ++k)
     pool.emplace_back(worker);
-  for (std::thread &th : pool)
+  for (std::thread& th : pool)
     th.join();
   if (failure)
     std::rethrow_exception(failure);
 }
 
-LevelAdaptResult AdaptInLevels(TetMesh &mesh, const LevelAdaptOptions &options,
-                               const FinishedPieceSink &sink) {
+LevelAdaptResult AdaptInLevels(TetMesh& mesh,
+  const LevelAdaptOptions& options,
+  const FinishedPieceSink& sink)
+{
   LevelAdaptResult result;
-  if (!mesh.HasMetric()) {
+  if (!mesh.HasMetric())
+  {
     result.error = "the mesh has no metric";
     return result;
   }
-  if (mesh.pointGlobalIds.empty()) {
+  if (mesh.pointGlobalIds.empty())
+  {
     mesh.pointGlobalIds.resize(mesh.NumberOfPoints());
-    std::iota(mesh.pointGlobalIds.begin(), mesh.pointGlobalIds.end(),
-              GlobalId(0));
+    std::iota(mesh.pointGlobalIds.begin(), mesh.pointGlobalIds.end(), GlobalId(0));
   }
   LevelAdaptOptions opts = options;
   if (opts.firstNewId <= 0)
-    opts.firstNewId = 1 + *std::max_element(mesh.pointGlobalIds.begin(),
-                                            mesh.pointGlobalIds.end());
+    opts.firstNewId = 1 + *std::max_element(mesh.pointGlobalIds.begin(), mesh.pointGlobalIds.end());
   if (!mesh.HasAdjacency())
     mesh.BuildAdjacency();
   if (mesh.NumberOfTriangles() == 0)
     mesh.AddMissingBoundaryTriangles(0);
 
   int parts = std::max(1, opts.parts);
-  for (int level = 1; mesh.NumberOfTets() > 0; ++level) {
+  for (int level = 1; mesh.NumberOfTets() > 0; ++level)
+  {
     const double start = Now();
     LevelStats stats;
     stats.level = level;
@@ -407,9 +446,10 @@ LevelAdaptResult AdaptInLevels(TetMesh &mesh, const LevelAdaptOptions &options,
     const std::vector<double> density = ComputeTetWork(mesh, WorkMode::Density);
     // d_M counts volumes of sqrt(det M)^-1; a unit regular tet has 1 / (6 sqrt
     // 2) of it.
-    stats.estimatedTets = 6.0 * std::sqrt(2.0) *
-                          std::accumulate(density.begin(), density.end(), 0.0);
-    if (level > 1) {
+    stats.estimatedTets =
+      6.0 * std::sqrt(2.0) * std::accumulate(density.begin(), density.end(), 0.0);
+    if (level > 1)
+    {
       HilbertRenumber(mesh);
       mesh.BuildAdjacency();
       parts = PartsForLevel(stats.estimatedTets, opts.minTetsPerPart, parts);
@@ -419,19 +459,20 @@ LevelAdaptResult AdaptInLevels(TetMesh &mesh, const LevelAdaptOptions &options,
     parts = static_cast<int>(std::min<Index>(parts, mesh.NumberOfTets()));
 
     std::vector<TetMesh> pieces;
-    if (parts == 1) {
+    if (parts == 1)
+    {
       pieces.push_back(std::move(mesh));
-    } else {
+    }
+    else
+    {
       const std::vector<double> work =
-          opts.workMode == WorkMode::Density
-              ? density
-              : ComputeTetWork(mesh, opts.workMode);
+        opts.workMode == WorkMode::Density ? density : ComputeTetWork(mesh, opts.workMode);
       PartitionResult partition;
       const PartitionMethod method =
-          level == 1 ? PartitionMethod::Hilbert : PartitionMethod::BFSRestart;
-      if (!PartitionTets(mesh, work, parts, method, partition)) {
-        result.error =
-            "level " + std::to_string(level) + ": " + partition.error;
+        level == 1 ? PartitionMethod::Hilbert : PartitionMethod::BFSRestart;
+      if (!PartitionTets(mesh, work, parts, method, partition))
+      {
+        result.error = "level " + std::to_string(level) + ": " + partition.error;
         return result;
       }
       pieces = ExtractParts(mesh, partition.part, parts);
@@ -444,29 +485,35 @@ LevelAdaptResult AdaptInLevels(TetMesh &mesh, const LevelAdaptOptions &options,
     std::vector<PartOutcome> outcomes(pieces.size());
     std::vector<std::string> errors(pieces.size());
     std::vector<char> failed(pieces.size(), 0);
-    ParallelForEach(static_cast<int>(pieces.size()), opts.threads, [&](int k) {
-      if (!AdaptPart(pieces[k], opts, level, k, outcomes[k], errors[k])) {
-        failed[k] = 1;
-        return;
-      }
-      const Index finished = outcomes[k].finished.NumberOfTets();
-      if (finished > 0 && !sink(outcomes[k].finished, level, k)) {
-        failed[k] = 1;
-        errors[k] = "the output of part " + std::to_string(k) + " of level " +
-                    std::to_string(level) + " could not be stored";
-      }
-      outcomes[k].finished = TetMesh(); // out of core: its memory goes now
-      outcomes[k].finishedTets = finished;
-    });
+    ParallelForEach(static_cast<int>(pieces.size()),
+      opts.threads,
+      [&](int k)
+      {
+        if (!AdaptPart(pieces[k], opts, level, k, outcomes[k], errors[k]))
+        {
+          failed[k] = 1;
+          return;
+        }
+        const Index finished = outcomes[k].finished.NumberOfTets();
+        if (finished > 0 && !sink(outcomes[k].finished, level, k))
+        {
+          failed[k] = 1;
+          errors[k] = "the output of part " + std::to_string(k) + " of level " +
+            std::to_string(level) + " could not be stored";
+        }
+        outcomes[k].finished = TetMesh(); // out of core: its memory goes now
+        outcomes[k].finishedTets = finished;
+      });
     std::vector<TetMesh> interfaces;
-    for (std::size_t k = 0; k < pieces.size(); ++k) {
-      if (failed[k]) {
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+    {
+      if (failed[k])
+      {
         result.error = errors[k];
         return result;
       }
       stats.finishedTets += outcomes[k].finishedTets;
-      stats.slowestPartSeconds =
-          std::max(stats.slowestPartSeconds, outcomes[k].seconds);
+      stats.slowestPartSeconds = std::max(stats.slowestPartSeconds, outcomes[k].seconds);
       if (outcomes[k].interface.NumberOfTets() > 0)
         interfaces.push_back(std::move(outcomes[k].interface));
     }
@@ -478,8 +525,7 @@ LevelAdaptResult AdaptInLevels(TetMesh &mesh, const LevelAdaptOptions &options,
     stats.seconds = Now() - start;
     result.levels.push_back(stats);
     // An interface that does not shrink is finished as one part.
-    if (stats.interfaceTets > 0 &&
-        stats.interfaceTets >= 0.9 * stats.domainTets)
+    if (stats.interfaceTets > 0 && stats.interfaceTets >= 0.9 * stats.domainTets)
       parts = 1;
   }
   result.ok = true;

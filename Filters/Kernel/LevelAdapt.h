@@ -15,8 +15,10 @@
 #include <string>
 #include <vector>
 
-namespace paraadapt {
-struct LevelAdaptOptions {
+namespace paraadapt
+{
+struct LevelAdaptOptions
+{
   RemeshOptions remesh;
   int parts = 1;   // parts of level 1 (the paper: one per core)
   int threads = 1; // parts remeshed at once
@@ -32,25 +34,25 @@ struct LevelAdaptOptions {
 };
 
 /// The figures of one level (the columns of the paper's Tables 3 to 8).
-struct LevelStats {
+struct LevelStats
+{
   int level = 0;
   int parts = 0;
-  int cores = 0;               // parts remeshed at once (threads x ranks)
-  std::int64_t domainTets = 0; // tets of the level's domain, before remeshing
-  std::int64_t interfaceTets = 0; // tets carried to the next level
-  std::int64_t finishedTets = 0;  // tets finished (written) by this level
-  std::int64_t totalFinished = 0; // tets finished so far
-  double estimatedTets =
-      0.0; // 6 sqrt(2) x metric density: the domain's tets once adapted
+  int cores = 0;                   // parts remeshed at once (threads x ranks)
+  std::int64_t domainTets = 0;     // tets of the level's domain, before remeshing
+  std::int64_t interfaceTets = 0;  // tets carried to the next level
+  std::int64_t finishedTets = 0;   // tets finished (written) by this level
+  std::int64_t totalFinished = 0;  // tets finished so far
+  double estimatedTets = 0.0;      // 6 sqrt(2) x metric density: the domain's tets once adapted
   double seconds = 0.0;            // wall time of the level
   double partitionSeconds = 0.0;   // of which partitioning and extraction
   double slowestPartSeconds = 0.0; // the longest remesh + split of one part
 };
 
 /// What AdaptPart made of one part.
-struct PartOutcome {
-  TetMesh
-      finished; // tets no cut touches, with ConstrainedFaceRef on the interface
+struct PartOutcome
+{
+  TetMesh finished;  // tets no cut touches, with ConstrainedFaceRef on the interface
   TetMesh interface; // tets for the next level (empty when the part had no cut)
   RemeshResult remesh;
   std::int64_t finishedTets = 0; // kept once `finished` is handed over
@@ -64,14 +66,13 @@ struct PartOutcome {
  * goes to one side only (see DropMirroredTriangles). Needs adjacency.
  * O(parts x capacity) for the flags.
  */
-std::vector<TetMesh> ExtractParts(const TetMesh &mesh,
-                                  const std::vector<int> &part, int parts);
+std::vector<TetMesh> ExtractParts(const TetMesh& mesh, const std::vector<int>& part, int parts);
 
 /// Removes the non-negative triangles that lie on a face carrying a negative
 /// (constrained) triangle of the opposite orientation: such a surface triangle
 /// faces out of the tet on the other side of the cut, whose piece keeps it, so
 /// that the union of the pieces holds every surface triangle once.
-void DropMirroredTriangles(TetMesh &mesh);
+void DropMirroredTriangles(TetMesh& mesh);
 
 /**
  * Per tet slot of a remeshed part, 1 for the tets of the next level's
@@ -83,16 +84,16 @@ void DropMirroredTriangles(TetMesh &mesh);
  * insertion; its end balls when the cavity cannot be built). Needs adjacency
  * and the metric. O(capacity) flags plus the interface's edges.
  */
-std::vector<char> NextInterfaceTets(const TetMesh &part,
-                                    const RemeshOptions &options,
-                                    bool cavityCorrection);
+std::vector<char> NextInterfaceTets(const TetMesh& part,
+  const RemeshOptions& options,
+  bool cavityCorrection);
 
 /// Renumbers points along the Hilbert curve (ties by coordinates), then tets
 /// and triangles by their sorted vertices: the order then depends on the
 /// mesh, not on how it was put together (which rank sent it, in which order),
 /// so that a part is remeshed the same for any number of ranks and threads.
 /// Compacts; builds the adjacency. O(n log n).
-void CanonicalOrder(TetMesh &mesh);
+void CanonicalOrder(TetMesh& mesh);
 
 /// The id of the first new point of `part` at `level`: new ids are
 /// firstNewId + ((level - 1) 2^16 + part) 2^32 + k, unique whatever thread or
@@ -108,8 +109,12 @@ GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part);
  * `error` when the remesher refused the part (it is then left as it was, in
  * `finished`).
  */
-bool AdaptPart(TetMesh &part, const LevelAdaptOptions &options, int level,
-               int partIndex, PartOutcome &outcome, std::string &error);
+bool AdaptPart(TetMesh& part,
+  const LevelAdaptOptions& options,
+  int level,
+  int partIndex,
+  PartOutcome& outcome,
+  std::string& error);
 
 /**
  * One mesh from pieces that share points by global id (every piece must have
@@ -119,7 +124,7 @@ bool AdaptPart(TetMesh &part, const LevelAdaptOptions &options, int level,
  * between merged pieces vanish while faces against finished pieces stay
  * constrained. The pieces are released as they are read. Adjacency is built.
  */
-TetMesh MergeByGlobalId(std::vector<TetMesh> &pieces);
+TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces);
 
 /// The number of parts of a level's domain: at most `previous`, at least one,
 /// and no more than estimatedTets / minTetsPerPart.
@@ -128,10 +133,10 @@ int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous);
 /// Called with every finished piece as soon as it is finished, possibly from
 /// several threads at once (the callee serialises what must be). The piece
 /// may be moved from. Return false to stop the loop (e.g. the disk is full).
-using FinishedPieceSink =
-    std::function<bool(TetMesh &piece, int level, int part)>;
+using FinishedPieceSink = std::function<bool(TetMesh& piece, int level, int part)>;
 
-struct LevelAdaptResult {
+struct LevelAdaptResult
+{
   bool ok = false;
   std::string error;
   std::vector<LevelStats> levels;
@@ -147,13 +152,13 @@ struct LevelAdaptResult {
  * domain) into one. `mesh` is consumed. Every finished piece goes to `sink`;
  * the union of the pieces is one conforming mesh by point global ids.
  */
-LevelAdaptResult AdaptInLevels(TetMesh &mesh, const LevelAdaptOptions &options,
-                               const FinishedPieceSink &sink);
+LevelAdaptResult AdaptInLevels(TetMesh& mesh,
+  const LevelAdaptOptions& options,
+  const FinishedPieceSink& sink);
 
 /// Runs task(i) for i in [0, count) on `threads` threads, each taking the
 /// next index as it finishes one (parts differ in cost).
-void ParallelForEach(int count, int threads,
-                     const std::function<void(int)> &task);
+void ParallelForEach(int count, int threads, const std::function<void(int)>& task);
 } // namespace paraadapt
 
 #endif

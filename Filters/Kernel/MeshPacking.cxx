@@ -3,22 +3,28 @@
 #include <cstdint>
 #include <cstring>
 
-namespace paraadapt {
-namespace {
+namespace paraadapt
+{
+namespace
+{
 constexpr std::uint64_t Magic = 0x5041524141445054ULL; // "PARAADPT"
 
-template <typename T>
-void Put(std::vector<char> &out, const T *values, std::size_t count) {
+template<typename T>
+void Put(std::vector<char>& out, const T* values, std::size_t count)
+{
   const std::size_t at = out.size();
   out.resize(at + count * sizeof(T));
   if (count > 0)
     std::memcpy(out.data() + at, values, count * sizeof(T));
 }
 
-struct Reader {
-  const char *data;
+struct Reader
+{
+  const char* data;
   std::size_t size, at = 0;
-  template <typename T> bool Get(T *values, std::size_t count) {
+  template<typename T>
+  bool Get(T* values, std::size_t count)
+  {
     if (count > (size - at) / sizeof(T))
       return false;
     if (count > 0)
@@ -29,29 +35,28 @@ struct Reader {
 };
 } // namespace
 
-std::vector<char> PackMesh(const TetMesh &mesh) {
+std::vector<char> PackMesh(const TetMesh& mesh)
+{
   std::vector<Index> tets, triangles;
   std::vector<int> tetRefs, triRefs;
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    if (mesh.IsTetAlive(t)) {
+    if (mesh.IsTetAlive(t))
+    {
       tets.insert(tets.end(), mesh.Tet(t), mesh.Tet(t) + 4);
       tetRefs.push_back(mesh.tetRefs[t]);
     }
   for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
-    if (mesh.IsTriangleAlive(s)) {
+    if (mesh.IsTriangleAlive(s))
+    {
       triangles.insert(triangles.end(), mesh.Triangle(s), mesh.Triangle(s) + 3);
       triRefs.push_back(mesh.triRefs[s]);
     }
-  const std::uint64_t header[6] = {
-      Magic,
-      static_cast<std::uint64_t>(mesh.NumberOfPoints()),
-      mesh.HasMetric() && mesh.NumberOfPoints() > 0 ? 1u : 0u,
-      mesh.pointGlobalIds.size() ==
-              static_cast<std::size_t>(mesh.NumberOfPoints())
-          ? 1u
-          : 0u,
-      tetRefs.size(),
-      triRefs.size()};
+  const std::uint64_t header[6] = { Magic,
+    static_cast<std::uint64_t>(mesh.NumberOfPoints()),
+    mesh.HasMetric() && mesh.NumberOfPoints() > 0 ? 1u : 0u,
+    mesh.pointGlobalIds.size() == static_cast<std::size_t>(mesh.NumberOfPoints()) ? 1u : 0u,
+    tetRefs.size(),
+    triRefs.size() };
   std::vector<char> out;
   Put(out, header, 6);
   Put(out, mesh.coords.data(), mesh.coords.size());
@@ -66,12 +71,13 @@ std::vector<char> PackMesh(const TetMesh &mesh) {
   return out;
 }
 
-bool UnpackMesh(const char *data, std::size_t size, TetMesh &mesh,
-                std::string &error) {
-  Reader in{data, size};
+bool UnpackMesh(const char* data, std::size_t size, TetMesh& mesh, std::string& error)
+{
+  Reader in{ data, size };
   std::uint64_t header[6];
   mesh = TetMesh();
-  if (!in.Get(header, 6) || header[0] != Magic) {
+  if (!in.Get(header, 6) || header[0] != Magic)
+  {
     error = "not a packed mesh";
     return false;
   }
@@ -83,22 +89,23 @@ bool UnpackMesh(const char *data, std::size_t size, TetMesh &mesh,
   mesh.tetRefs.resize(tets);
   mesh.triVertices.resize(3 * triangles);
   mesh.triRefs.resize(triangles);
-  const bool ok =
-      in.Get(mesh.coords.data(), mesh.coords.size()) &&
-      in.Get(mesh.metric.data(), mesh.metric.size()) &&
-      in.Get(mesh.pointGlobalIds.data(), mesh.pointGlobalIds.size()) &&
-      in.Get(mesh.tetVertices.data(), mesh.tetVertices.size()) &&
-      in.Get(mesh.tetRefs.data(), mesh.tetRefs.size()) &&
-      in.Get(mesh.triVertices.data(), mesh.triVertices.size()) &&
-      in.Get(mesh.triRefs.data(), mesh.triRefs.size()) && in.at == size;
-  if (!ok) {
+  const bool ok = in.Get(mesh.coords.data(), mesh.coords.size()) &&
+    in.Get(mesh.metric.data(), mesh.metric.size()) &&
+    in.Get(mesh.pointGlobalIds.data(), mesh.pointGlobalIds.size()) &&
+    in.Get(mesh.tetVertices.data(), mesh.tetVertices.size()) &&
+    in.Get(mesh.tetRefs.data(), mesh.tetRefs.size()) &&
+    in.Get(mesh.triVertices.data(), mesh.triVertices.size()) &&
+    in.Get(mesh.triRefs.data(), mesh.triRefs.size()) && in.at == size;
+  if (!ok)
+  {
     error = "a packed mesh of the wrong size";
     mesh = TetMesh();
     return false;
   }
-  for (const std::vector<Index> *ids : {&mesh.tetVertices, &mesh.triVertices})
+  for (const std::vector<Index>* ids : { &mesh.tetVertices, &mesh.triVertices })
     for (const Index v : *ids)
-      if (v < 0 || static_cast<std::size_t>(v) >= points) {
+      if (v < 0 || static_cast<std::size_t>(v) >= points)
+      {
         error = "a packed mesh with a vertex id out of range";
         mesh = TetMesh();
         return false;

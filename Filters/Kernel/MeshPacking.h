@@ -8,16 +8,16 @@
 #include <string>
 #include <vector>
 
-namespace paraadapt {
+namespace paraadapt
+{
 /// Points (coordinates, metric, global ids), live tets with refs and live
 /// triangles with refs, in this machine's byte order (both ends run the same
 /// build). Holes are dropped; the adjacency is not sent.
-std::vector<char> PackMesh(const TetMesh &mesh);
+std::vector<char> PackMesh(const TetMesh& mesh);
 
 /// The inverse of PackMesh, with the adjacency built. Returns false with
 /// `error` on a buffer that is not one (wrong size, ids out of range).
-bool UnpackMesh(const char *data, std::size_t size, TetMesh &mesh,
-                std::string &error);
+bool UnpackMesh(const char* data, std::size_t size, TetMesh& mesh, std::string& error);
 } // namespace paraadapt
 
 #endif

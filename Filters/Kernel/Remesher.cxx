@@ -10,30 +10,35 @@
 #include <ostream>
 #include <sstream>
 
-namespace paraadapt {
-namespace {
+namespace paraadapt
+{
+namespace
+{
 using Clock = std::chrono::steady_clock;
 
-double Since(Clock::time_point start) {
+double Since(Clock::time_point start)
+{
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 /// Drops the removed points and fills the tet and triangle holes.
-void CompactPoints(TetMesh &mesh, const SurfaceFeatures &features) {
+void CompactPoints(TetMesh& mesh, const SurfaceFeatures& features)
+{
   mesh.Compact();
   const Index np = mesh.NumberOfPoints();
   std::vector<Index> renumber(np, InvalidIndex);
   Index kept = 0;
-  for (Index p = 0; p < np; ++p) {
+  for (Index p = 0; p < np; ++p)
+  {
     if (features.Kind(p) == PointKind::Removed)
       continue;
     renumber[p] = kept;
-    if (kept != p) {
-      std::copy_n(mesh.coords.begin() + 3 * std::size_t(p), 3,
-                  mesh.coords.begin() + 3 * std::size_t(kept));
+    if (kept != p)
+    {
+      std::copy_n(mesh.coords.begin() + 3 * std::size_t(p), 3, mesh.coords.begin() + 3 * std::size_t(kept));
       if (mesh.HasMetric())
-        std::copy_n(mesh.metric.begin() + 6 * std::size_t(p), 6,
-                    mesh.metric.begin() + 6 * std::size_t(kept));
+        std::copy_n(
+          mesh.metric.begin() + 6 * std::size_t(p), 6, mesh.metric.begin() + 6 * std::size_t(kept));
       if (!mesh.pointGlobalIds.empty())
         mesh.pointGlobalIds[kept] = mesh.pointGlobalIds[p];
     }
@@ -45,75 +50,86 @@ void CompactPoints(TetMesh &mesh, const SurfaceFeatures &features) {
     mesh.metric.resize(6 * std::size_t(kept));
   if (!mesh.pointGlobalIds.empty())
     mesh.pointGlobalIds.resize(kept);
-  for (Index &v : mesh.tetVertices)
+  for (Index& v : mesh.tetVertices)
     v = renumber[v];
-  for (Index &v : mesh.triVertices)
+  for (Index& v : mesh.triVertices)
     v = renumber[v];
 }
 } // namespace
 
-std::string ValidateRemeshInput(TetMesh &mesh) {
+std::string ValidateRemeshInput(TetMesh& mesh)
+{
   std::ostringstream error;
   const Index np = mesh.NumberOfPoints();
   if (mesh.NumberOfTets() == 0)
     return "the mesh has no tetrahedra";
   if (!mesh.HasMetric())
     return "the mesh has no metric (6 components per point)";
-  for (Index p = 0; p < np; ++p) {
-    const double *x = mesh.PointPtr(p);
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2])) {
+  for (Index p = 0; p < np; ++p)
+  {
+    const double* x = mesh.PointPtr(p);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
       error << "point " << p << " has a non-finite coordinate";
       return error.str();
     }
-    if (!IsSymmetricPositiveDefinite(mesh.Metric(p))) {
-      error << "the metric of point " << p
-            << " is not symmetric positive definite";
+    if (!IsSymmetricPositiveDefinite(mesh.Metric(p)))
+    {
+      error << "the metric of point " << p << " is not symmetric positive definite";
       return error.str();
     }
   }
-  for (Index t = 0; t < mesh.TetCapacity(); ++t) {
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+  {
     if (!mesh.IsTetAlive(t))
       continue;
-    const Index *v = mesh.Tet(t);
+    const Index* v = mesh.Tet(t);
     for (int k = 0; k < 4; ++k)
-      if (v[k] < 0 || v[k] >= np) {
+      if (v[k] < 0 || v[k] >= np)
+      {
         error << "tet " << t << " has a vertex id out of range";
         return error.str();
       }
     if (Orient3d(mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]),
-                 mesh.PointPtr(v[3])) <= 0) {
+          mesh.PointPtr(v[3])) <= 0)
+    {
       error << "tet " << t << " is inverted or flat";
       return error.str();
     }
   }
-  for (Index s = 0; s < mesh.TriangleCapacity(); ++s) {
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+  {
     if (!mesh.IsTriangleAlive(s))
       continue;
-    const Index *v = mesh.Triangle(s);
+    const Index* v = mesh.Triangle(s);
     for (int k = 0; k < 3; ++k)
-      if (v[k] < 0 || v[k] >= np) {
+      if (v[k] < 0 || v[k] >= np)
+      {
         error << "triangle " << s << " has a vertex id out of range";
         return error.str();
       }
   }
   const Index over = mesh.BuildAdjacency();
-  if (over > 0) {
+  if (over > 0)
+  {
     error << over << " faces are shared by more than two tets";
     return error.str();
   }
   return std::string();
 }
 
-std::string FormatPassCounts(const RemeshPassCounts &c) {
+
+std::string FormatPassCounts(const RemeshPassCounts& c)
+{
   std::ostringstream line;
-  line << "pass " << c.pass << ": " << c.splits << " splits, "
-       << c.surfaceSplits << " surface splits, " << c.collapses
-       << " collapses, " << c.swaps << " swaps, " << c.moves << " moves, "
-       << c.refused << " refused, " << c.tets << " tets, " << c.seconds << " s";
+  line << "pass " << c.pass << ": " << c.splits << " splits, " << c.surfaceSplits
+       << " surface splits, " << c.collapses << " collapses, " << c.swaps << " swaps, " << c.moves
+       << " moves, " << c.refused << " refused, " << c.tets << " tets, " << c.seconds << " s";
   return line.str();
 }
 
-RemeshResult Remesh(TetMesh &mesh, const RemeshOptions &options) {
+RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
+{
   RemeshResult result;
   const Clock::time_point start = Clock::now();
   result.error = ValidateRemeshInput(mesh);
@@ -124,9 +140,9 @@ RemeshResult Remesh(TetMesh &mesh, const RemeshOptions &options) {
   mesh.AddMissingBoundaryTriangles(0);
   // The input metric, clipped and graded, is the background field.
   if (options.hmin > 0.0 || options.hmax > 0.0)
-    for (Index p = 0; p < mesh.NumberOfPoints(); ++p) {
-      const SymTensor m =
-          BackgroundMetric::Clip(mesh.Metric(p), options.hmin, options.hmax);
+    for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+    {
+      const SymTensor m = BackgroundMetric::Clip(mesh.Metric(p), options.hmin, options.hmax);
       std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
     }
   GradeMetric(mesh, options.gradation);
@@ -147,7 +163,8 @@ RemeshResult Remesh(TetMesh &mesh, const RemeshOptions &options) {
         state.PointTet[mesh.Tet(t)[k]] = t;
 
   int quietPasses = 0;
-  for (int pass = 1; pass <= options.passes; ++pass) {
+  for (int pass = 1; pass <= options.passes; ++pass)
+  {
     const Clock::time_point passStart = Clock::now();
     state.Pass = pass;
     state.Counts = RemeshPassCounts();
@@ -168,16 +185,15 @@ RemeshResult Remesh(TetMesh &mesh, const RemeshOptions &options) {
     result.passes.push_back(state.Counts);
     if (options.verbosity >= 1 && options.log)
       *options.log << FormatPassCounts(state.Counts) << '\n';
-    if (options.progress && !options.progress(double(pass) / options.passes)) {
+    if (options.progress && !options.progress(double(pass) / options.passes))
+    {
       result.aborted = true;
       break;
     }
-    const RemeshPassCounts &c = state.Counts;
+    const RemeshPassCounts& c = state.Counts;
     // Topology settled: two more passes of swaps and smoothing, then stop.
-    quietPasses =
-        c.splits + c.surfaceSplits + c.collapses == 0 ? quietPasses + 1 : 0;
-    if (quietPasses >= 3 ||
-        (c.splits + c.surfaceSplits + c.collapses + c.swaps + c.moves == 0))
+    quietPasses = c.splits + c.surfaceSplits + c.collapses == 0 ? quietPasses + 1 : 0;
+    if (quietPasses >= 3 || (c.splits + c.surfaceSplits + c.collapses + c.swaps + c.moves == 0))
       break;
   }
   CompactPoints(mesh, state.Features);

@@ -13,13 +13,14 @@
 #include <string>
 #include <vector>
 
-namespace paraadapt {
+namespace paraadapt
+{
 /// What users set, after Mmg's options.
-struct RemeshOptions {
-  double hmin = 0.0; // smallest size asked of the metric (0 = no bound)
-  double hmax = 0.0; // largest size (0 = no bound)
-  double gradation =
-      0.0; // size growth per unit length, like Mmg's -hgrad (<= 1 = none)
+struct RemeshOptions
+{
+  double hmin = 0.0;        // smallest size asked of the metric (0 = no bound)
+  double hmax = 0.0;        // largest size (0 = no bound)
+  double gradation = 0.0;   // size growth per unit length, like Mmg's -hgrad (<= 1 = none)
   double ridgeAngle = 45.0; // degrees: a dihedral angle above it makes a ridge
   int passes = 12;          // most passes of split, collapse, swap, smoothing
   bool insert = true;
@@ -27,10 +28,9 @@ struct RemeshOptions {
   bool swap = true;
   bool swapSurface = true; // also swap edges of planar surface patches
   bool smooth = true;
-  bool freezeSurface = false; // surface points and triangles stay as they are
-  int verbosity =
-      0; // 1: one line per pass, 3: and why each refused split was refused
-  std::ostream *log = nullptr; // where verbose lines go (none if null)
+  bool freezeSurface = false;  // surface points and triangles stay as they are
+  int verbosity = 0;           // 1: one line per pass, 3: and why each refused split was refused
+  std::ostream* log = nullptr; // where verbose lines go (none if null)
   /// Called after each pass with the fraction done; returning false aborts
   /// (the mesh is left valid, as after the last finished operation).
   std::function<bool(double)> progress;
@@ -64,20 +64,21 @@ struct RemeshOptions {
 };
 
 /// Operation counts of one pass.
-struct RemeshPassCounts {
+struct RemeshPassCounts
+{
   int pass = 0;
   std::int64_t splits = 0;        // volume insertions on long edges
   std::int64_t surfaceSplits = 0; // splits of surface (and ridge) edges
   std::int64_t collapses = 0;
-  std::int64_t swaps = 0; // edge swaps (3-2 included) and face swaps 2-3
-  std::int64_t moves = 0; // points moved by smoothing
-  std::int64_t refused =
-      0;          // operations tried and refused (validity or quality)
-  Index tets = 0; // live tets after the pass
+  std::int64_t swaps = 0;   // edge swaps (3-2 included) and face swaps 2-3
+  std::int64_t moves = 0;   // points moved by smoothing
+  std::int64_t refused = 0; // operations tried and refused (validity or quality)
+  Index tets = 0;           // live tets after the pass
   double seconds = 0.0;
 };
 
-struct RemeshResult {
+struct RemeshResult
+{
   bool ok = false;      // false: bad input, the mesh is unchanged
   bool aborted = false; // progress returned false
   std::string error;    // names the problem and the first offending id
@@ -100,22 +101,21 @@ struct RemeshResult {
  * Needs: positive tets, an SPD metric at every point; any defect is reported
  * in `error` and the mesh is not touched.
  */
-RemeshResult Remesh(TetMesh &mesh,
-                    const RemeshOptions &options = RemeshOptions());
+RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options = RemeshOptions());
 
 /// The input checks of Remesh: tets, an SPD metric and finite coordinates at
 /// every point, positive tets (exact), ids in range, no face of more than two
 /// tets (builds the adjacency). The first defect, naming its id, or "".
-std::string ValidateRemeshInput(TetMesh &mesh);
+std::string ValidateRemeshInput(TetMesh& mesh);
 
 /// Mmg-style gradation of the point metric (-hgrad): along every edge the
 /// size may grow at most by the factor beta per unit metric length; the
 /// metrics are intersected edge by edge until nothing changes. beta <= 1:
 /// no-op.
-void GradeMetric(TetMesh &mesh, double beta);
+void GradeMetric(TetMesh& mesh, double beta);
 
 /// The per-pass lines printed at verbosity 1, also for the filter's log.
-std::string FormatPassCounts(const RemeshPassCounts &counts);
+std::string FormatPassCounts(const RemeshPassCounts& counts);
 } // namespace paraadapt
 
 #endif

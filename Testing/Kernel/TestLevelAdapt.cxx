@@ -18,9 +18,11 @@
 
 using namespace paraadapt;
 
-namespace {
+namespace
+{
 /// Sets the metric of the size h everywhere, and the adjacency the steps need.
-void SetUniformMetric(TetMesh &mesh, double h) {
+void SetUniformMetric(TetMesh& mesh, double h)
+{
   if (!mesh.HasAdjacency())
     mesh.BuildAdjacency();
   const SymTensor m = IsotropicMetric(h);
@@ -29,18 +31,21 @@ void SetUniformMetric(TetMesh &mesh, double h) {
     std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
 }
 
-double Volume(const TetMesh &mesh) {
+double Volume(const TetMesh& mesh)
+{
   double v = 0.0;
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    if (mesh.IsTetAlive(t)) {
-      const Index *w = mesh.Tet(t);
-      v += TetVolume(mesh.PointPtr(w[0]), mesh.PointPtr(w[1]),
-                     mesh.PointPtr(w[2]), mesh.PointPtr(w[3]));
+    if (mesh.IsTetAlive(t))
+    {
+      const Index* w = mesh.Tet(t);
+      v += TetVolume(
+        mesh.PointPtr(w[0]), mesh.PointPtr(w[1]), mesh.PointPtr(w[2]), mesh.PointPtr(w[3]));
     }
   return v;
 }
 
-int CountRef(const TetMesh &mesh, int ref) {
+int CountRef(const TetMesh& mesh, int ref)
+{
   int n = 0;
   for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
     n += mesh.IsTriangleAlive(s) && mesh.triRefs[s] == ref;
@@ -49,44 +54,50 @@ int CountRef(const TetMesh &mesh, int ref) {
 
 /// The union of the pieces, points matched by their exact coordinates, with
 /// their surface (non-negative) triangles only: independent of the global ids.
-TetMesh StitchByCoordinates(const std::vector<TetMesh> &pieces) {
+TetMesh StitchByCoordinates(const std::vector<TetMesh>& pieces)
+{
   TetMesh out;
   std::map<Point3, Index> id;
-  for (const TetMesh &piece : pieces) {
+  for (const TetMesh& piece : pieces)
+  {
     std::vector<Index> local(piece.NumberOfPoints());
-    for (Index p = 0; p < piece.NumberOfPoints(); ++p) {
+    for (Index p = 0; p < piece.NumberOfPoints(); ++p)
+    {
       const auto it = id.emplace(piece.Point(p), out.NumberOfPoints());
-      if (it.second) {
-        out.coords.insert(out.coords.end(), piece.coords.begin() + 3 * p,
-                          piece.coords.begin() + 3 * p + 3);
-        out.metric.insert(out.metric.end(), piece.metric.begin() + 6 * p,
-                          piece.metric.begin() + 6 * p + 6);
+      if (it.second)
+      {
+        out.coords.insert(
+          out.coords.end(), piece.coords.begin() + 3 * p, piece.coords.begin() + 3 * p + 3);
+        out.metric.insert(
+          out.metric.end(), piece.metric.begin() + 6 * p, piece.metric.begin() + 6 * p + 6);
       }
       local[p] = it.first->second;
     }
     for (Index t = 0; t < piece.TetCapacity(); ++t)
-      if (piece.IsTetAlive(t)) {
-        const Index *v = piece.Tet(t);
+      if (piece.IsTetAlive(t))
+      {
+        const Index* v = piece.Tet(t);
         out.AddTet(local[v[0]], local[v[1]], local[v[2]], local[v[3]]);
       }
     for (Index s = 0; s < piece.TriangleCapacity(); ++s)
-      if (piece.IsTriangleAlive(s) && piece.triRefs[s] >= 0) {
-        const Index *v = piece.Triangle(s);
-        out.AddTriangle(local[v[0]], local[v[1]], local[v[2]],
-                        piece.triRefs[s]);
+      if (piece.IsTriangleAlive(s) && piece.triRefs[s] >= 0)
+      {
+        const Index* v = piece.Triangle(s);
+        out.AddTriangle(local[v[0]], local[v[1]], local[v[2]], piece.triRefs[s]);
       }
   }
   out.BuildAdjacency();
   return out;
 }
 
-struct LoopRun {
+struct LoopRun
+{
   LevelAdaptResult result;
   std::vector<TetMesh> pieces;
 };
 
-LoopRun AdaptCube(int n, double h, int parts, int threads,
-                  double minTets = 50.0) {
+LoopRun AdaptCube(int n, double h, int parts, int threads, double minTets = 50.0)
+{
   TetMesh mesh = MakeCubeMesh(n);
   SetUniformMetric(mesh, h);
   LevelAdaptOptions options;
@@ -95,16 +106,20 @@ LoopRun AdaptCube(int n, double h, int parts, int threads,
   options.minTetsPerPart = minTets;
   LoopRun run;
   std::mutex mutex;
-  run.result = AdaptInLevels(mesh, options, [&](TetMesh &piece, int, int) {
-    std::lock_guard<std::mutex> lock(mutex);
-    run.pieces.push_back(std::move(piece));
-    return true;
-  });
+  run.result = AdaptInLevels(mesh,
+    options,
+    [&](TetMesh& piece, int, int)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      run.pieces.push_back(std::move(piece));
+      return true;
+    });
   return run;
 }
 } // namespace
 
-TEST(LevelAdapt, ExtractPartsThenMergeGivesTheMeshBack) {
+TEST(LevelAdapt, ExtractPartsThenMergeGivesTheMeshBack)
+{
   TetMesh mesh = MakeCubeMesh(4);
   SetUniformMetric(mesh, 0.3);
   std::vector<int> part(mesh.TetCapacity());
@@ -114,19 +129,18 @@ TEST(LevelAdapt, ExtractPartsThenMergeGivesTheMeshBack) {
   ASSERT_EQ(pieces.size(), 2u);
   EXPECT_GT(CountRef(pieces[0], CutFaceRef), 0);
   EXPECT_EQ(CountRef(pieces[0], CutFaceRef), CountRef(pieces[1], CutFaceRef));
-  EXPECT_EQ(pieces[0].NumberOfTets() + pieces[1].NumberOfTets(),
-            mesh.NumberOfTets());
+  EXPECT_EQ(pieces[0].NumberOfTets() + pieces[1].NumberOfTets(), mesh.NumberOfTets());
 
   TetMesh merged = MergeByGlobalId(pieces);
   EXPECT_EQ(merged.NumberOfTets(), mesh.NumberOfTets());
   EXPECT_EQ(merged.NumberOfPoints(), mesh.NumberOfPoints());
-  EXPECT_EQ(CountRef(merged, CutFaceRef), 0)
-      << "the cut is interior once merged";
+  EXPECT_EQ(CountRef(merged, CutFaceRef), 0) << "the cut is interior once merged";
   EXPECT_EQ(merged.NumberOfTriangles(), mesh.NumberOfTriangles());
   EXPECT_TRUE(EvaluateConformity(merged, nullptr, nullptr).IsValid());
 }
 
-TEST(LevelAdapt, MergeKeepsFacesAgainstFinishedPiecesConstrained) {
+TEST(LevelAdapt, MergeKeepsFacesAgainstFinishedPiecesConstrained)
+{
   TetMesh mesh = MakeCubeMesh(3);
   SetUniformMetric(mesh, 0.3);
   mesh.pointGlobalIds.resize(mesh.NumberOfPoints());
@@ -143,29 +157,30 @@ TEST(LevelAdapt, MergeKeepsFacesAgainstFinishedPiecesConstrained) {
   EXPECT_EQ(CountRef(merged, ConstrainedFaceRef), constrained);
 }
 
-TEST(LevelAdapt, DropMirroredTrianglesKeepsASurfaceOnOneSideOfACut) {
+TEST(LevelAdapt, DropMirroredTrianglesKeepsASurfaceOnOneSideOfACut)
+{
   // An internal surface on the plane x = 1/2, cut there: only the side its
   // triangles face out of keeps them.
   TetMesh mesh = MakeCubeMesh(2);
   SetUniformMetric(mesh, 0.3);
   const Index before = mesh.NumberOfTriangles();
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    for (int f = 0; f < 4; ++f) {
+    for (int f = 0; f < 4; ++f)
+    {
       const Index n = mesh.NeighborTet(t, f);
-      const Index *v = mesh.Tet(t);
-      const Index a = v[TetMesh::FaceVertex(f, 0)],
-                  b = v[TetMesh::FaceVertex(f, 1)],
+      const Index* v = mesh.Tet(t);
+      const Index a = v[TetMesh::FaceVertex(f, 0)], b = v[TetMesh::FaceVertex(f, 1)],
                   c = v[TetMesh::FaceVertex(f, 2)];
-      const bool onPlane = mesh.PointPtr(a)[0] == 0.5 &&
-                           mesh.PointPtr(b)[0] == 0.5 &&
-                           mesh.PointPtr(c)[0] == 0.5;
+      const bool onPlane =
+        mesh.PointPtr(a)[0] == 0.5 && mesh.PointPtr(b)[0] == 0.5 && mesh.PointPtr(c)[0] == 0.5;
       if (n != InvalidIndex && onPlane && mesh.PointPtr(v[f])[0] < 0.5)
         mesh.AddTriangle(a, b, c, 7); // faces out of the x < 1/2 tet
     }
   const Index internal = mesh.NumberOfTriangles() - before;
   ASSERT_GT(internal, 0);
   std::vector<int> part(mesh.TetCapacity());
-  for (Index t = 0; t < mesh.TetCapacity(); ++t) {
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+  {
     double x = 0;
     for (int k = 0; k < 4; ++k)
       x += mesh.PointPtr(mesh.Tet(t)[k])[0];
@@ -178,20 +193,21 @@ TEST(LevelAdapt, DropMirroredTrianglesKeepsASurfaceOnOneSideOfACut) {
   EXPECT_EQ(CountRef(merged, 7), internal);
 }
 
-TEST(LevelAdapt, CavityCorrectionEnlargesTheInterfaceWhereTheMeshIsTooCoarse) {
+TEST(LevelAdapt, CavityCorrectionEnlargesTheInterfaceWhereTheMeshIsTooCoarse)
+{
   TetMesh mesh = MakeCubeMesh(4);
   SetUniformMetric(mesh,
-                   0.05); // every edge far too long: insertions everywhere
+    0.05); // every edge far too long: insertions everywhere
   std::vector<int> part(mesh.TetCapacity());
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
     part[t] = mesh.PointPtr(mesh.Tet(t)[0])[0] < 0.5 ? 0 : 1;
   std::vector<TetMesh> pieces = ExtractParts(mesh, part, 2);
   const RemeshOptions options;
   const std::vector<char> plain = NextInterfaceTets(pieces[0], options, false);
-  const std::vector<char> corrected =
-      NextInterfaceTets(pieces[0], options, true);
+  const std::vector<char> corrected = NextInterfaceTets(pieces[0], options, true);
   int nPlain = 0, nCorrected = 0;
-  for (std::size_t t = 0; t < plain.size(); ++t) {
+  for (std::size_t t = 0; t < plain.size(); ++t)
+  {
     nPlain += plain[t];
     nCorrected += corrected[t];
     EXPECT_TRUE(!plain[t] || corrected[t]) << "tet " << t;
@@ -206,7 +222,8 @@ TEST(LevelAdapt, CavityCorrectionEnlargesTheInterfaceWhereTheMeshIsTooCoarse) {
   EXPECT_EQ(std::count(none.begin(), none.end(), 1), 0);
 }
 
-TEST(LevelAdapt, NewPointIdsAreDisjointAcrossPartsAndLevels) {
+TEST(LevelAdapt, NewPointIdsAreDisjointAcrossPartsAndLevels)
+{
   EXPECT_EQ(NewPointIdBase(100, 1, 0), 100);
   EXPECT_EQ(NewPointIdBase(100, 1, 1), 100 + (GlobalId(1) << 32));
   EXPECT_EQ(NewPointIdBase(100, 2, 0), 100 + (GlobalId(1) << 48));
@@ -214,22 +231,25 @@ TEST(LevelAdapt, NewPointIdsAreDisjointAcrossPartsAndLevels) {
   EXPECT_THROW(NewPointIdBase(0, 1, 1 << 16), std::invalid_argument);
 }
 
-TEST(LevelAdapt, PartsShrinkWithTheWork) {
+TEST(LevelAdapt, PartsShrinkWithTheWork)
+{
   EXPECT_EQ(PartsForLevel(1e6, 1e5, 64), 10);
   EXPECT_EQ(PartsForLevel(1e6, 1e5, 4), 4);
   EXPECT_EQ(PartsForLevel(10.0, 1e5, 4), 1);
   EXPECT_EQ(PartsForLevel(1e6, 0.0, 4), 4);
 }
 
-TEST(LevelAdapt, PiecesFormOneConformingMeshOfTheCube) {
+TEST(LevelAdapt, PiecesFormOneConformingMeshOfTheCube)
+{
   const LoopRun run = AdaptCube(3, 0.12, 4, 2);
   ASSERT_TRUE(run.result.ok) << run.result.error;
   ASSERT_GE(run.result.levels.size(), 2u);
   EXPECT_EQ(run.result.levels.front().parts, 4);
   EXPECT_EQ(run.result.levels.back().interfaceTets, 0);
   std::int64_t finished = 0;
-  for (std::size_t k = 0; k < run.result.levels.size(); ++k) {
-    const LevelStats &s = run.result.levels[k];
+  for (std::size_t k = 0; k < run.result.levels.size(); ++k)
+  {
+    const LevelStats& s = run.result.levels[k];
     finished += s.finishedTets;
     EXPECT_EQ(s.totalFinished, finished);
     if (k > 0)
@@ -241,64 +261,65 @@ TEST(LevelAdapt, PiecesFormOneConformingMeshOfTheCube) {
   EXPECT_TRUE(r.IsValid()) << r.Format();
   EXPECT_NEAR(Volume(all), 1.0, 1e-12);
   EXPECT_GT(double(r.lengthUnit) / r.edges, 0.9) << r.Format();
-  EXPECT_GT(r.qualityMin, 0.15)
-      << r.Format(); // no degenerate tet along the frozen cuts
+  EXPECT_GT(r.qualityMin, 0.15) << r.Format(); // no degenerate tet along the frozen cuts
   // The surface is the cube's, each of its triangles once.
-  for (Index s = 0; s < all.TriangleCapacity(); ++s) {
+  for (Index s = 0; s < all.TriangleCapacity(); ++s)
+  {
     const int axis = (all.triRefs[s] - 1) / 2;
     for (int k = 0; k < 3; ++k)
-      ASSERT_EQ(all.PointPtr(all.Triangle(s)[k])[axis],
-                (all.triRefs[s] - 1) % 2);
+      ASSERT_EQ(all.PointPtr(all.Triangle(s)[k])[axis], (all.triRefs[s] - 1) % 2);
   }
 }
 
-TEST(LevelAdapt, ThreadsDoNotChangeTheMesh) {
+TEST(LevelAdapt, ThreadsDoNotChangeTheMesh)
+{
   const LoopRun one = AdaptCube(3, 0.15, 3, 1);
   const LoopRun two = AdaptCube(3, 0.15, 3, 2);
   ASSERT_TRUE(one.result.ok && two.result.ok);
   ASSERT_EQ(one.result.levels.size(), two.result.levels.size());
-  for (std::size_t k = 0; k < one.result.levels.size(); ++k) {
-    EXPECT_EQ(one.result.levels[k].finishedTets,
-              two.result.levels[k].finishedTets);
-    EXPECT_EQ(one.result.levels[k].interfaceTets,
-              two.result.levels[k].interfaceTets);
+  for (std::size_t k = 0; k < one.result.levels.size(); ++k)
+  {
+    EXPECT_EQ(one.result.levels[k].finishedTets, two.result.levels[k].finishedTets);
+    EXPECT_EQ(one.result.levels[k].interfaceTets, two.result.levels[k].interfaceTets);
   }
 }
 
-TEST(LevelAdapt, OnePartIsTheSerialRemesher) {
+TEST(LevelAdapt, OnePartIsTheSerialRemesher)
+{
   const LoopRun run = AdaptCube(3, 0.15, 1, 1);
   ASSERT_TRUE(run.result.ok);
   ASSERT_EQ(run.result.levels.size(), 1u);
   TetMesh serial = MakeCubeMesh(3);
   SetUniformMetric(serial, 0.15);
-  CanonicalOrder(
-      serial); // as AdaptPart does: the remesher depends on the order
+  CanonicalOrder(serial); // as AdaptPart does: the remesher depends on the order
   ASSERT_TRUE(Remesh(serial).ok);
   EXPECT_EQ(run.result.finishedTets, serial.NumberOfTets());
 }
 
-TEST(LevelAdapt, AFailingSinkStopsTheLoopWithAnError) {
+TEST(LevelAdapt, AFailingSinkStopsTheLoopWithAnError)
+{
   TetMesh mesh = MakeCubeMesh(3);
   SetUniformMetric(mesh, 0.15);
   LevelAdaptOptions options;
   options.parts = 2;
   options.minTetsPerPart = 10;
   const LevelAdaptResult result =
-      AdaptInLevels(mesh, options, [](TetMesh &, int, int) { return false; });
+    AdaptInLevels(mesh, options, [](TetMesh&, int, int) { return false; });
   EXPECT_FALSE(result.ok);
-  EXPECT_NE(result.error.find("could not be stored"), std::string::npos)
-      << result.error;
+  EXPECT_NE(result.error.find("could not be stored"), std::string::npos) << result.error;
 }
 
-TEST(LevelAdapt, MissingMetricIsAnError) {
+TEST(LevelAdapt, MissingMetricIsAnError)
+{
   TetMesh mesh = MakeCubeMesh(2);
-  const LevelAdaptResult result = AdaptInLevels(
-      mesh, LevelAdaptOptions(), [](TetMesh &, int, int) { return true; });
+  const LevelAdaptResult result =
+    AdaptInLevels(mesh, LevelAdaptOptions(), [](TetMesh&, int, int) { return true; });
   EXPECT_FALSE(result.ok);
   EXPECT_NE(result.error.find("metric"), std::string::npos);
 }
 
-TEST(LevelAdapt, PackedMeshesComeBackWhole) {
+TEST(LevelAdapt, PackedMeshesComeBackWhole)
+{
   TetMesh mesh = MakeCubeMesh(2);
   SetUniformMetric(mesh, 0.3);
   mesh.pointGlobalIds.assign(mesh.NumberOfPoints(), 7);
@@ -316,10 +337,10 @@ TEST(LevelAdapt, PackedMeshesComeBackWhole) {
   EXPECT_FALSE(UnpackMesh(packed.data(), packed.size() - 1, back, error));
   EXPECT_FALSE(UnpackMesh(packed.data() + 8, packed.size() - 8, back, error));
   std::vector<char> corrupt = packed;
-  const Index outOfRange =
-      1 << 20; // the last triangle's last vertex, before the refs
-  std::memcpy(corrupt.data() + corrupt.size() -
-                  sizeof(int) * mesh.NumberOfTriangles() - sizeof(Index),
-              &outOfRange, sizeof(Index));
+  const Index outOfRange = 1 << 20; // the last triangle's last vertex, before the refs
+  std::memcpy(
+    corrupt.data() + corrupt.size() - sizeof(int) * mesh.NumberOfTriangles() - sizeof(Index),
+    &outOfRange,
+    sizeof(Index));
   EXPECT_FALSE(UnpackMesh(corrupt.data(), corrupt.size(), back, error));
 }

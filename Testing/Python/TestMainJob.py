@@ -1,7 +1,10 @@
-"""Runs the README's main job and checks what it wrote: a .pvtu that ParaView
-reads back as one mesh with the cell count and the report of the input.
+"""Runs the README's main job and checks what it wrote.
 
     pvbatch TestMainJob.py <plugin> <input mesh> <output dir>
+
+With --levels 0: a .pvtu that ParaView reads back with the cell count and the
+report of the input, and the Medit round trip. Then the parallel adaptation:
+a .pvtu whose pieces ParaView reads back as one valid conforming mesh.
 """
 import os
 import shutil
@@ -21,7 +24,7 @@ output = os.path.join(out_dir, "main.pvtu")
 
 # The job, in this process (same ranks as the test).
 sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", mesh_file, "--metric", "cube-linear",
-            "--output", output]
+            "--output", output, "--levels", "0"]
 import paraadapt_main  # noqa: E402
 paraadapt_main.main()
 
@@ -57,6 +60,24 @@ if ranks == 1:
     if "metric" not in again.PointData.keys() or not os.path.exists(os.path.join(out_dir, "main.solb")):
         pa.die("the metric did not travel through main.solb")
     print("Medit round trip through SaveData/OpenDataFile: %d cells" % expected_cells)
+
+# The parallel adaptation, as the README runs it (smaller parts for this small case).
+adapted = os.path.join(out_dir, "adapted.pvtu")
+sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", mesh_file, "--metric", "cube-linear",
+            "--complexity", "4000", "--output", adapted, "--min-tets-per-part", "2000"]
+paraadapt_main.main()
+merged = CleantoGrid(Input=OpenDataFile(adapted))
+merged.UpdatePipeline()
+tets = merged.GetDataInformation().GetNumberOfCells()
+conformity = MetricConformity(Input=AnalyticMetric(Input=merged, MetricName="cube-linear", Complexity=4000),
+                              Metric=["POINTS", "metric"])
+conformity.PrintReport = 0
+report, valid = pa.conformity_report(conformity)
+print("adapted: %d cells read back" % tets)
+if not valid:
+    pa.die("the adapted .pvtu is not a valid conforming mesh")
+if tets < 10000:
+    pa.die("the adapted mesh has only %d cells: nothing was refined" % tets)
 
 # The same file must not be overwritten without --overwrite.
 sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", mesh_file, "--output", output]

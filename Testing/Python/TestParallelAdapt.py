@@ -12,8 +12,9 @@ to a .pvtu, then checked from the files alone.
 - the per-level table: sizes add up, the last interface is empty;
 - the digest of the per-level figures, written by the first run and compared
   by the second (1 rank x 2 threads against 2 ranks x 1 thread: the same);
-- an existing output is not replaced without Overwrite, and an unwritable
-  one is an error that writes nothing.
+- an existing output is not replaced without Overwrite, a failed run leaves
+  it whole even with Overwrite, and an unwritable output is an error that
+  writes nothing.
 """
 import json
 import os
@@ -159,6 +160,14 @@ if rank == 0 and (open(pvtu).read() != before or os.path.getmtime(pvtu) != stamp
     failures.append("an existing .pvtu was replaced without Overwrite")
 if servermanager.Fetch(again, 0).GetNumberOfCells() != 0:
     failures.append("a refused run still produced a mesh")
+# A run that fails (a metric that is not SPD) leaves the previous output whole, even with Overwrite.
+listing = sorted(os.listdir(os.path.join(out_dir, "adapted"))) if rank == 0 else None
+broken = Calculator(Input=metric, ResultArrayName="broken", Function="-1")
+failing = ParallelAdapt(Input=broken, Metric=["POINTS", "broken"], FileName=pvtu, Overwrite=1)
+failing.UpdatePipeline()
+if rank == 0 and (open(pvtu).read() != before or sorted(os.listdir(os.path.join(out_dir, "adapted"))) != listing
+                  or os.path.exists(os.path.join(out_dir, "adapted.partial"))):
+    failures.append("a failed run with Overwrite changed the previous output")
 bad = "/proc/paraadapt-no-such-dir/adapted.pvtu"
 refused = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=bad, Overwrite=1)
 refused.UpdatePipeline()
