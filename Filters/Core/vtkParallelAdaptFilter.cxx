@@ -157,10 +157,8 @@ void MarkRankCuts(TetMesh& mesh, vtkMultiProcessController* c)
       if (shared[4 * static_cast<std::size_t>(t) + f])
       {
         const Index* v = mesh.Tet(t);
-        mesh.AddTriangle(v[TetMesh::FaceVertex(f, 0)],
-          v[TetMesh::FaceVertex(f, 1)],
-          v[TetMesh::FaceVertex(f, 2)],
-          paraadapt::CutFaceRef);
+        mesh.AddTriangle(v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
+          v[TetMesh::FaceVertex(f, 2)], paraadapt::CutFaceRef);
       }
   mesh.AddMissingBoundaryTriangles(0);
   paraadapt::DropMirroredTriangles(mesh);
@@ -210,9 +208,8 @@ std::string XmlTypeOf(vtkDataArray* a)
 /// The .pvtu naming `pieces` (paths relative to it), with the arrays of a
 /// piece as written by WritePiece; written beside it then renamed, so that a
 /// reader never sees half of it.
-bool WriteSummary(const std::string& path,
-  const std::vector<std::string>& pieces,
-  std::string& error)
+bool WriteSummary(
+  const std::string& path, const std::vector<std::string>& pieces, std::string& error)
 {
   TetMesh sample;
   sample.coords = { 0, 0, 0 };
@@ -305,9 +302,8 @@ vtkTable* vtkParallelAdaptFilter::GetLevelTable()
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
 }
 
-int vtkParallelAdaptFilter::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkParallelAdaptFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkMultiProcessController* c = RanksOf(this->Controller) > 1 ? this->Controller : nullptr;
   const int rank = RankOf(c), ranks = RanksOf(c);
@@ -492,8 +488,7 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation*,
     std::vector<paraadapt::PartOutcome> outcomes(parts.size());
     std::vector<std::string> errors(parts.size());
     std::vector<char> failed(parts.size(), 0);
-    paraadapt::ParallelForEach(static_cast<int>(parts.size()),
-      threads,
+    paraadapt::ParallelForEach(static_cast<int>(parts.size()), threads,
       [&](int k)
       {
         if (!paraadapt::AdaptPart(parts[k], options, level, ids[k], outcomes[k], errors[k]))
@@ -585,9 +580,8 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation*,
       break;
     }
     // Per-level figures, summed over the ranks.
-    double figures[3] = {
-      static_cast<double>(domain), static_cast<double>(work.finishedTets), 0.0
-    };
+    double figures[3] = { static_cast<double>(domain), static_cast<double>(work.finishedTets),
+      0.0 };
     double slowest = work.slowestPart;
     if (c)
     {
@@ -650,14 +644,9 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation*,
         std::printf("level %d: %d parts on %d cores, %lld tets in, %lld "
                     "finished (%lld in all), "
                     "%lld in the interface, %.2f s\n",
-          level,
-          stats.parts,
-          stats.cores,
-          static_cast<long long>(stats.domainTets),
-          static_cast<long long>(stats.finishedTets),
-          static_cast<long long>(stats.totalFinished),
-          static_cast<long long>(stats.interfaceTets),
-          stats.seconds);
+          level, stats.parts, stats.cores, static_cast<long long>(stats.domainTets),
+          static_cast<long long>(stats.finishedTets), static_cast<long long>(stats.totalFinished),
+          static_cast<long long>(stats.interfaceTets), stats.seconds);
         std::fflush(stdout);
       }
     }
@@ -816,18 +805,9 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation*,
   }
   if (rank == 0)
   {
-    const char* names[] = { "level",
-      "percent_done",
-      "parts",
-      "cores",
-      "domain_tets",
-      "interface_tets",
-      "finished_tets",
-      "inserted_tets",
-      "seconds",
-      "elements_per_second",
-      "elements_per_second_per_core",
-      "slowest_part_seconds" };
+    const char* names[] = { "level", "percent_done", "parts", "cores", "domain_tets",
+      "interface_tets", "finished_tets", "inserted_tets", "seconds", "elements_per_second",
+      "elements_per_second_per_core", "slowest_part_seconds" };
     std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
     for (const char* name : names)
     {
@@ -839,16 +819,9 @@ int vtkParallelAdaptFilter::RequestData(vtkInformation*,
     {
       const double rate = s.finishedTets / std::max(s.seconds, 1e-9);
       const double row[] = { double(s.level),
-        100.0 * s.totalFinished / std::max<long long>(totalFinished, 1),
-        double(s.parts),
-        double(s.cores),
-        double(s.domainTets),
-        double(s.interfaceTets),
-        double(s.finishedTets),
-        double(s.totalFinished),
-        s.seconds,
-        rate,
-        rate / std::max(s.cores, 1),
+        100.0 * s.totalFinished / std::max<long long>(totalFinished, 1), double(s.parts),
+        double(s.cores), double(s.domainTets), double(s.interfaceTets), double(s.finishedTets),
+        double(s.totalFinished), s.seconds, rate, rate / std::max(s.cores, 1),
         s.slowestPartSeconds };
       for (std::size_t k = 0; k < columns.size(); ++k)
         columns[k]->InsertNextValue(row[k]);

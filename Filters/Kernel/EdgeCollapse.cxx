@@ -86,34 +86,42 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
       if (state.PointMark[v[k]] == ofA)
         return false;
   }
-  // The new tets, checked before anything changes.
+  // The new tets, checked before anything changes. Qualities are compared
+  // cubed (no cube root), and the first new tet below the bar ends the test.
   LocalChange& change = state.Change;
   change.Clear();
-  double oldWorst = 2.0, newWorst = 2.0;
+  double oldWorst = 8.0;
   for (const Index t : ball)
   {
     const Index* v = mesh.Tet(t);
-    oldWorst = std::min(oldWorst, state.Quality(v));
+    oldWorst = std::min(oldWorst, state.QualityCubed(v[0], v[1], v[2], v[3]));
     change.oldTets.push_back(t);
+  }
+  // Short edge: never below the old worst unless still good (the ratio of the
+  // old worst, or of collapseQuality); bad tet: strictly better than before.
+  double bar = oldWorst;
+  if (goal == CollapseGoal::ShortEdge)
+  {
+    const double good = state.Options.collapseQuality, ratio = state.Options.collapseQualityRatio;
+    bar = std::min(oldWorst, good * good * good) * ratio * ratio * ratio;
+  }
+  for (const Index t : ball)
+  {
+    const Index* v = mesh.Tet(t);
     if (v[0] == b || v[1] == b || v[2] == b || v[3] == b)
       continue;
     std::array<Index, 4> w{ v[0], v[1], v[2], v[3] };
     for (Index& x : w)
       if (x == a)
         x = b;
-    if (!state.Positive(w[0], w[1], w[2], w[3]))
+    const double q = state.QualityCubed(w[0], w[1], w[2], w[3]);
+    const bool passes = goal == CollapseGoal::ShortEdge ? !(q < bar) : q > bar;
+    if (!passes || !state.Positive(w[0], w[1], w[2], w[3]))
       return false;
-    newWorst = std::min(newWorst, state.Quality(w.data()));
     change.newTets.push_back(w);
     change.newTetRefs.push_back(mesh.tetRefs[t]);
   }
   if (change.newTets.empty())
-    return false;
-  // Quality: never below the old worst unless still good.
-  if (goal == CollapseGoal::ShortEdge &&
-    newWorst < std::min(oldWorst, state.Options.collapseQuality) * state.Options.collapseQualityRatio)
-    return false;
-  if (goal == CollapseGoal::BadTet && !(newWorst > oldWorst))
     return false;
   // No new edge too long (it would be split again): not above the split
   // length, or, in a mesh still far from unit, not above a's longest edge.
@@ -215,7 +223,8 @@ std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow)
     for (const auto& e : edges)
     {
       const Index a = v[TetEdges[e.second][0]], b = v[TetEdges[e.second][1]];
-      if (Collapse(state, a, b, CollapseGoal::BadTet) || Collapse(state, b, a, CollapseGoal::BadTet))
+      if (Collapse(state, a, b, CollapseGoal::BadTet) ||
+        Collapse(state, b, a, CollapseGoal::BadTet))
       {
         ++state.Counts.collapses;
         ++applied;

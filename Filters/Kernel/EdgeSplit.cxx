@@ -104,6 +104,7 @@ bool BisectShell(RemeshState& state, Index a, Index b, Index t, const Point3& p,
   // The new point first (dropped again if the split is refused).
   const Index q = mesh.AddPoint(p);
   std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(q));
+  state.MetricChanged(q); // q may reuse the index of a refused point
   LocalChange& change = state.Change;
   change.Clear();
   bool valid = true;

@@ -17,13 +17,17 @@ constexpr int MaxRing = 8;
 constexpr double Gain = 1e-3; // the least improvement worth a swap
 
 /// Worst quality of the two tets that the triangle (i, j, k) of the ring
-/// makes with a and b, or -1 if one of them is not positive.
+/// makes with a and b, or -1 if one of them is not positive or not above
+/// `threshold`: a swap must beat the old worst quality, so a triangle at or
+/// below it can be in no triangulation worth taking, and pruning it leaves
+/// the best triangulation, when one beats the threshold, as it was.
 struct RingTriangulation
 {
   RemeshState* state;
   Index a, b;
   const Index* ring;
   int n;
+  double threshold = -1.0; // all qualities here are cubed (no cube root in the loop)
   double cost[MaxRing][MaxRing][MaxRing];
   double best[MaxRing][MaxRing];
   int split[MaxRing][MaxRing];
@@ -34,9 +38,15 @@ struct RingTriangulation
     if (c > -2.0)
       return c;
     const Index x = ring[i], y = ring[j], z = ring[k];
-    if (!state->Positive(x, y, z, b) || !state->Positive(x, z, y, a))
+    // The (signed) qualities first: most candidates fail them, and a quality
+    // above the threshold leaves the exact orientation to confirm.
+    const double q1 = state->QualityCubed(x, y, z, b);
+    if (!(q1 > threshold))
       return c = -1.0;
-    return c = std::min(state->Quality(x, y, z, b), state->Quality(x, z, y, a));
+    const double q2 = state->QualityCubed(x, z, y, a);
+    if (!(q2 > threshold) || !state->Positive(x, y, z, b) || !state->Positive(x, z, y, a))
+      return c = -1.0;
+    return c = std::min(q1, q2);
   }
 
   /// Best worst quality over the triangulations of the polygon ring[i..j].
@@ -107,7 +117,9 @@ bool PlanShellSwap(RemeshState& state, RingTriangulation& solver, Index a, Index
   solver.b = b;
   solver.ring = ring.data();
   solver.n = static_cast<int>(ring.size());
-  if (!(solver.Solve() > oldWorst + Gain))
+  const double bar = oldWorst + Gain;
+  solver.threshold = bar * bar * bar;
+  if (!(solver.Solve() > solver.threshold))
     return false;
   LocalChange& change = state.Change;
   change.Clear();
@@ -175,9 +187,11 @@ bool SwapSurfaceEdge(RemeshState& state, RingTriangulation& solver, Index a, Ind
   LocalChange& change = state.Change;
   // The new triangles keep the orientation convention of the old ones: a
   // triangle facing out of its tet stays so.
-  const bool outward = [&] {
+  const bool outward = [&]
+  {
     const Index* u = mesh.Triangle(sc);
-    const Index other = [&] {
+    const Index other = [&]
+    {
       for (const Index s : shell)
       {
         const Index* w = mesh.Tet(s);

@@ -100,9 +100,8 @@ void DropMirroredTriangles(TetMesh& mesh)
   }
 }
 
-std::vector<char> NextInterfaceTets(const TetMesh& part,
-  const RemeshOptions& options,
-  bool cavityCorrection)
+std::vector<char> NextInterfaceTets(
+  const TetMesh& part, const RemeshOptions& options, bool cavityCorrection)
 {
   std::vector<char> onCut(part.NumberOfPoints(), 0);
   bool anyCut = false;
@@ -146,9 +145,8 @@ std::vector<char> NextInterfaceTets(const TetMesh& part,
       else if (length > options.splitLength)
       {
         const Point3 pa = part.Point(a), pb = part.Point(b);
-        const double mid[3] = {
-          0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])
-        };
+        const double mid[3] = { 0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]),
+          0.5 * (pa[2] + pb[2]) };
         if (cavity.BuildEdgeCavity(part, mid, MidMetric(ma, mb), a, b, t) == CavityState::Ok)
           cavityTets.insert(cavityTets.end(), cavity.Tets().begin(), cavity.Tets().end());
         else
@@ -171,8 +169,7 @@ void CanonicalOrder(TetMesh& mesh)
   const std::vector<std::uint64_t> keys = HilbertKeys(mesh.coords);
   std::vector<Index> points(mesh.NumberOfPoints());
   std::iota(points.begin(), points.end(), Index(0));
-  std::sort(points.begin(),
-    points.end(),
+  std::sort(points.begin(), points.end(),
     [&](Index a, Index b)
     {
       if (keys[a] != keys[b])
@@ -200,8 +197,7 @@ void CanonicalOrder(TetMesh& mesh)
     const FaceKey f = SortedFace(mesh.Triangle(s));
     return std::array<Index, 5>{ f[0], f[1], f[2], mesh.triRefs[s], Parity(mesh.Triangle(s)) };
   };
-  std::sort(triangles.begin(),
-    triangles.end(),
+  std::sort(triangles.begin(), triangles.end(),
     [&](Index a, Index b) { return sortedTriangle(a) < sortedTriangle(b); });
   std::vector<Index> vertices(mesh.triVertices.size());
   std::vector<int> refs(mesh.triRefs.size());
@@ -224,12 +220,8 @@ GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part)
   return firstNewId + static_cast<GlobalId>(block << 32);
 }
 
-bool AdaptPart(TetMesh& part,
-  const LevelAdaptOptions& options,
-  int level,
-  int partIndex,
-  PartOutcome& outcome,
-  std::string& error)
+bool AdaptPart(TetMesh& part, const LevelAdaptOptions& options, int level, int partIndex,
+  PartOutcome& outcome, std::string& error)
 {
   const double start = Now();
   outcome = PartOutcome();
@@ -342,9 +334,8 @@ TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces)
       if (out.tetNeighbors[4 * t + f] == InvalidIndex || out.tetNeighbors[4 * t + f] / 4 < t)
         continue;
       const Index* v = out.Tet(t);
-      const Index face[3] = {
-        v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)], v[TetMesh::FaceVertex(f, 2)]
-      };
+      const Index face[3] = { v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
+        v[TetMesh::FaceVertex(f, 2)] };
       interior.insert(SortedFace(face));
     }
   }
@@ -413,9 +404,8 @@ void ParallelForEach(int count, int threads, const std::function<void(int)>& tas
     std::rethrow_exception(failure);
 }
 
-LevelAdaptResult AdaptInLevels(TetMesh& mesh,
-  const LevelAdaptOptions& options,
-  const FinishedPieceSink& sink)
+LevelAdaptResult AdaptInLevels(
+  TetMesh& mesh, const LevelAdaptOptions& options, const FinishedPieceSink& sink)
 {
   LevelAdaptResult result;
   if (!mesh.HasMetric())
@@ -485,8 +475,7 @@ LevelAdaptResult AdaptInLevels(TetMesh& mesh,
     std::vector<PartOutcome> outcomes(pieces.size());
     std::vector<std::string> errors(pieces.size());
     std::vector<char> failed(pieces.size(), 0);
-    ParallelForEach(static_cast<int>(pieces.size()),
-      opts.threads,
+    ParallelForEach(static_cast<int>(pieces.size()), opts.threads,
       [&](int k)
       {
         if (!AdaptPart(pieces[k], opts, level, k, outcomes[k], errors[k]))

@@ -84,9 +84,8 @@ void DropMirroredTriangles(TetMesh& mesh);
  * insertion; its end balls when the cavity cannot be built). Needs adjacency
  * and the metric. O(capacity) flags plus the interface's edges.
  */
-std::vector<char> NextInterfaceTets(const TetMesh& part,
-  const RemeshOptions& options,
-  bool cavityCorrection);
+std::vector<char> NextInterfaceTets(
+  const TetMesh& part, const RemeshOptions& options, bool cavityCorrection);
 
 /// Renumbers points along the Hilbert curve (ties by coordinates), then tets
 /// and triangles by their sorted vertices: the order then depends on the
@@ -109,12 +108,8 @@ GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part);
  * `error` when the remesher refused the part (it is then left as it was, in
  * `finished`).
  */
-bool AdaptPart(TetMesh& part,
-  const LevelAdaptOptions& options,
-  int level,
-  int partIndex,
-  PartOutcome& outcome,
-  std::string& error);
+bool AdaptPart(TetMesh& part, const LevelAdaptOptions& options, int level, int partIndex,
+  PartOutcome& outcome, std::string& error);
 
 /**
  * One mesh from pieces that share points by global id (every piece must have
@@ -152,9 +147,8 @@ struct LevelAdaptResult
  * domain) into one. `mesh` is consumed. Every finished piece goes to `sink`;
  * the union of the pieces is one conforming mesh by point global ids.
  */
-LevelAdaptResult AdaptInLevels(TetMesh& mesh,
-  const LevelAdaptOptions& options,
-  const FinishedPieceSink& sink);
+LevelAdaptResult AdaptInLevels(
+  TetMesh& mesh, const LevelAdaptOptions& options, const FinishedPieceSink& sink);
 
 /// Runs task(i) for i in [0, count) on `threads` threads, each taking the
 /// next index as it finishes one (parts differ in cost).

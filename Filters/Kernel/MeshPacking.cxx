@@ -51,12 +51,10 @@ std::vector<char> PackMesh(const TetMesh& mesh)
       triangles.insert(triangles.end(), mesh.Triangle(s), mesh.Triangle(s) + 3);
       triRefs.push_back(mesh.triRefs[s]);
     }
-  const std::uint64_t header[6] = { Magic,
-    static_cast<std::uint64_t>(mesh.NumberOfPoints()),
+  const std::uint64_t header[6] = { Magic, static_cast<std::uint64_t>(mesh.NumberOfPoints()),
     mesh.HasMetric() && mesh.NumberOfPoints() > 0 ? 1u : 0u,
     mesh.pointGlobalIds.size() == static_cast<std::size_t>(mesh.NumberOfPoints()) ? 1u : 0u,
-    tetRefs.size(),
-    triRefs.size() };
+    tetRefs.size(), triRefs.size() };
   std::vector<char> out;
   Put(out, header, 6);
   Put(out, mesh.coords.data(), mesh.coords.size());

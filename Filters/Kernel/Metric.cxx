@@ -322,11 +322,18 @@ double SumSquaredEdgeLengths(const double* p[4], const SymTensor& m)
 
 double MeanRatioQuality(const double* p[4], const SymTensor* m[4])
 {
+  const double det[4] = { Determinant(*m[0]), Determinant(*m[1]), Determinant(*m[2]),
+    Determinant(*m[3]) };
+  return MeanRatioQuality(p, m, det);
+}
+
+double MeanRatioQuality(const double* p[4], const SymTensor* m[4], const double det[4])
+{
   int best = 0;
-  double bestDet = Determinant(*m[0]);
+  double bestDet = det[0];
   for (int k = 1; k < 4; ++k)
   {
-    const double d = Determinant(*m[k]);
+    const double d = det[k];
     if (d > bestDet)
     {
       best = k;
@@ -344,6 +351,22 @@ double MeanRatioQuality(const double* p[4], const SymTensor* m[4])
   const double r = std::cbrt(vm / veq);
   const double q = r * r / lmsq;
   return volume < 0.0 ? -q : q;
+}
+
+double MeanRatioQualityCubed(const double* p[4], const SymTensor* m[4], const double det[4])
+{
+  int best = 0;
+  for (int k = 1; k < 4; ++k)
+    if (det[k] > det[best])
+      best = k;
+  const double volume = TetVolume(p[0], p[1], p[2], p[3]);
+  const double lmsq = SumSquaredEdgeLengths(p, *m[best]) / 6.0;
+  if (!(lmsq > 0.0))
+    return 0.0;
+  const double veq = 1.0 / (6.0 * std::sqrt(2.0));
+  const double x = std::fabs(volume) * std::sqrt(det[best]) / veq;
+  const double q3 = x * x / (lmsq * lmsq * lmsq);
+  return volume < 0.0 ? -q3 : q3;
 }
 
 double QualityQM(const double* p[4], const SymTensor& m)

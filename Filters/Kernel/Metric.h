@@ -63,6 +63,12 @@ double TetVolume(const double* p0, const double* p1, const double* p2, const dou
 /// unit metric edges, 0 for flat ones), using the corner metric of largest
 /// determinant. Negative for inverted tets (signed volume).
 double MeanRatioQuality(const double* p[4], const SymTensor* m[4]);
+/// The same with the corner metrics' determinants given (the remesher keeps
+/// them per point): bitwise the same value.
+double MeanRatioQuality(const double* p[4], const SymTensor* m[4], const double det[4]);
+/// Its cube (same sign), without the cube root: for comparisons only, as
+/// q1 < q2 exactly when q1^3 < q2^3 (up to rounding).
+double MeanRatioQualityCubed(const double* p[4], const SymTensor* m[4], const double det[4]);
 /// The seed paper's Q_M (section 3.1) in the constant metric m, in [1, inf):
 /// 1 for the regular tet of unit edges. Orientation-free; +inf for flat tets.
 /// In a constant metric it is exactly 1 / MeanRatioQuality.

@@ -121,6 +121,7 @@ bool Smooth(RemeshState& state, Index p)
     const SymTensor m = state.Background.Evaluate(moved.data(), hint);
     std::copy(moved.begin(), moved.end(), mesh.coords.begin() + 3 * std::size_t(p));
     std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
+    state.MetricChanged(p);
     double newWorst = 2.0;
     bool valid = true;
     for (const Index t : ball)
@@ -145,6 +146,7 @@ bool Smooth(RemeshState& state, Index p)
   }
   std::copy(old.begin(), old.end(), mesh.coords.begin() + 3 * std::size_t(p));
   std::copy(oldMetric.begin(), oldMetric.end(), mesh.metric.begin() + 6 * std::size_t(p));
+  state.MetricChanged(p);
   return false;
 }
 } // namespace

@@ -55,13 +55,37 @@ double RemeshState::Length(Index a, Index b) const
     this->Mesh.PointPtr(a), this->Mesh.PointPtr(b), this->MetricRef(a), this->MetricRef(b));
 }
 
+double RemeshState::MetricDeterminant(Index p) const
+{
+  const std::size_t i = static_cast<std::size_t>(p);
+  if (i >= this->MetricDets.size())
+    this->MetricDets.resize(i + i / 2 + 64, -1.0);
+  double& d = this->MetricDets[i];
+  if (d < 0.0)
+    d = Determinant(this->MetricRef(p));
+  return d;
+}
+
 double RemeshState::Quality(const Index* v) const
 {
   const double* p[4] = { this->Mesh.PointPtr(v[0]), this->Mesh.PointPtr(v[1]),
     this->Mesh.PointPtr(v[2]), this->Mesh.PointPtr(v[3]) };
   const SymTensor* m[4] = { &this->MetricRef(v[0]), &this->MetricRef(v[1]),
     &this->MetricRef(v[2]), &this->MetricRef(v[3]) };
-  return MeanRatioQuality(p, m);
+  const double det[4] = { this->MetricDeterminant(v[0]), this->MetricDeterminant(v[1]),
+    this->MetricDeterminant(v[2]), this->MetricDeterminant(v[3]) };
+  return MeanRatioQuality(p, m, det);
+}
+
+double RemeshState::QualityCubed(Index a, Index b, Index c, Index d) const
+{
+  const double* p[4] = { this->Mesh.PointPtr(a), this->Mesh.PointPtr(b), this->Mesh.PointPtr(c),
+    this->Mesh.PointPtr(d) };
+  const SymTensor* m[4] = { &this->MetricRef(a), &this->MetricRef(b), &this->MetricRef(c),
+    &this->MetricRef(d) };
+  const double det[4] = { this->MetricDeterminant(a), this->MetricDeterminant(b),
+    this->MetricDeterminant(c), this->MetricDeterminant(d) };
+  return MeanRatioQualityCubed(p, m, det);
 }
 
 bool RemeshState::Positive(Index a, Index b, Index c, Index d) const
@@ -219,6 +243,7 @@ void RemeshState::NotePoint(Index p, PointKind kind, Index hint)
     this->TouchedPass.resize(grown, 0);
   }
   this->Features.SetKind(p, kind);
+  this->MetricChanged(p);
   this->BackgroundHint[p] = hint;
   this->TouchedPass[p] = this->Pass;
 }

@@ -55,6 +55,7 @@ public:
   std::vector<int> TouchedPass;      // last pass that changed each point's ball
   int Pass = 1;
   RemeshPassCounts Counts;
+  mutable std::vector<double> MetricDets; // per point, -1 until computed (SPD: > 0)
 
   // ---- queries ----
   double Length(Index a, Index b) const;
@@ -64,7 +65,18 @@ public:
     const Index v[4] = { a, b, c, d };
     return this->Quality(v);
   }
+  /// Quality cubed (MeanRatioQualityCubed), for comparisons in hot loops.
+  double QualityCubed(Index a, Index b, Index c, Index d) const;
   bool Positive(Index a, Index b, Index c, Index d) const;
+  /// Determinant of the metric of p, computed once (quality needs the four
+  /// corners' at every evaluation). MetricChanged(p) must follow every write
+  /// of p's metric; NotePoint does it for new points.
+  double MetricDeterminant(Index p) const;
+  void MetricChanged(Index p)
+  {
+    if (static_cast<std::size_t>(p) < this->MetricDets.size())
+      this->MetricDets[p] = -1.0;
+  }
   const SymTensor& MetricRef(Index p) const
   {
     return *reinterpret_cast<const SymTensor*>(this->Mesh.metric.data() + 6 * std::size_t(p));

@@ -42,24 +42,15 @@ double PeakMB()
   return usage.ru_maxrss / 1024.0;
 }
 
-void PrintConformity(const char* what,
-  TetMesh mesh,
-  double seconds,
-  AnalyticMetricKind kind,
-  double scale)
+void PrintConformity(
+  const char* what, TetMesh mesh, double seconds, AnalyticMetricKind kind, double scale)
 {
   SetAnalyticMetric(mesh, kind, scale);
   const ConformityReport r = EvaluateConformity(mesh, nullptr, nullptr);
-  std::printf("%-12s %10d %9.2f %10.0f %8.2f %8.3f %5.2f-%-5.2f %s\n",
-    what,
-    mesh.NumberOfTets(),
-    seconds,
-    mesh.NumberOfTets() / std::max(seconds, 1e-9),
-    100.0 * r.lengthUnit / std::max<std::int64_t>(r.edges, 1),
-    r.qualityMin,
-    r.lengthMin,
-    r.lengthMax,
-    r.IsValid() ? "valid" : ("INVALID " + r.Format()).c_str());
+  std::printf("%-12s %10d %9.2f %10.0f %8.2f %8.3f %5.2f-%-5.2f %s\n", what, mesh.NumberOfTets(),
+    seconds, mesh.NumberOfTets() / std::max(seconds, 1e-9),
+    100.0 * r.lengthUnit / std::max<std::int64_t>(r.edges, 1), r.qualityMin, r.lengthMin,
+    r.lengthMax, r.IsValid() ? "valid" : ("INVALID " + r.Format()).c_str());
 }
 } // namespace
 
@@ -104,19 +95,10 @@ int main(int argc, char** argv)
   }
   SetAnalyticMetric(mesh, kind, scale);
   std::printf("input: %d tets; %d parts, %d threads, min %.0f tets per part\n\n",
-    mesh.NumberOfTets(),
-    options.parts,
-    options.threads,
-    options.minTetsPerPart);
+    mesh.NumberOfTets(), options.parts, options.threads, options.minTetsPerPart);
 
-  std::printf("%-12s %10s %9s %10s %8s %8s %11s\n",
-    "run",
-    "tets",
-    "seconds",
-    "tets/s",
-    "unit %",
-    "min q",
-    "lengths");
+  std::printf("%-12s %10s %9s %10s %8s %8s %11s\n", "run", "tets", "seconds", "tets/s", "unit %",
+    "min q", "lengths");
   if (serial)
   {
     TetMesh copy = mesh;
@@ -130,8 +112,7 @@ int main(int argc, char** argv)
   std::vector<TetMesh> pieces;
   std::mutex mutex;
   const auto start = std::chrono::steady_clock::now();
-  const LevelAdaptResult result = AdaptInLevels(mesh,
-    options,
+  const LevelAdaptResult result = AdaptInLevels(mesh, options,
     [&](TetMesh& piece, int, int)
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -147,32 +128,15 @@ int main(int argc, char** argv)
   const double peak = PeakMB();
   PrintConformity("levels", MergeByGlobalId(pieces), seconds, kind, scale);
 
-  std::printf("\n%5s %6s %8s %12s %12s %12s %9s %9s %6s %10s %10s\n",
-    "level",
-    "% done",
-    "parts",
-    "domain tets",
-    "interface",
-    "finished",
-    "seconds",
-    "slowest",
-    "cores",
-    "elt/s",
-    "elt/s/core");
+  std::printf("\n%5s %6s %8s %12s %12s %12s %9s %9s %6s %10s %10s\n", "level", "% done", "parts",
+    "domain tets", "interface", "finished", "seconds", "slowest", "cores", "elt/s", "elt/s/core");
   for (const LevelStats& s : result.levels)
   {
     const double rate = s.finishedTets / std::max(s.seconds, 1e-9);
-    std::printf("%5d %6.1f %8d %12lld %12lld %12lld %9.2f %9.2f %6d %10.0f %10.0f\n",
-      s.level,
-      100.0 * s.totalFinished / std::max<std::int64_t>(result.finishedTets, 1),
-      s.parts,
-      static_cast<long long>(s.domainTets),
-      static_cast<long long>(s.interfaceTets),
-      static_cast<long long>(s.totalFinished),
-      s.seconds,
-      s.slowestPartSeconds,
-      s.cores,
-      rate,
+    std::printf("%5d %6.1f %8d %12lld %12lld %12lld %9.2f %9.2f %6d %10.0f %10.0f\n", s.level,
+      100.0 * s.totalFinished / std::max<std::int64_t>(result.finishedTets, 1), s.parts,
+      static_cast<long long>(s.domainTets), static_cast<long long>(s.interfaceTets),
+      static_cast<long long>(s.totalFinished), s.seconds, s.slowestPartSeconds, s.cores, rate,
       rate / s.cores);
   }
   std::printf("\npeak memory %.0f MB (the finished pieces are kept here to "

@@ -106,8 +106,7 @@ LoopRun AdaptCube(int n, double h, int parts, int threads, double minTets = 50.0
   options.minTetsPerPart = minTets;
   LoopRun run;
   std::mutex mutex;
-  run.result = AdaptInLevels(mesh,
-    options,
+  run.result = AdaptInLevels(mesh, options,
     [&](TetMesh& piece, int, int)
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -340,7 +339,6 @@ TEST(LevelAdapt, PackedMeshesComeBackWhole)
   const Index outOfRange = 1 << 20; // the last triangle's last vertex, before the refs
   std::memcpy(
     corrupt.data() + corrupt.size() - sizeof(int) * mesh.NumberOfTriangles() - sizeof(Index),
-    &outOfRange,
-    sizeof(Index));
+    &outOfRange, sizeof(Index));
   EXPECT_FALSE(UnpackMesh(corrupt.data(), corrupt.size(), back, error));
 }
