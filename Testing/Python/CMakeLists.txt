@@ -83,3 +83,10 @@ paraadapt_add_pvbatch_test(Pvbatch.ParallelAdapt.2ranks TestParallelAdapt.py RAN
     "${out}/parallel-adapt-digest.json" --compare)
 set_tests_properties(Pvbatch.ParallelAdapt.1rank2threads PROPERTIES FIXTURES_SETUP parallel_adapt_digest)
 set_tests_properties(Pvbatch.ParallelAdapt.2ranks PROPERTIES FIXTURES_REQUIRED parallel_adapt_digest)
+# The same loop driven from a ParaView client: pvpython starts a 2-rank
+# pvserver, connects, adapts on the server, checks the result, stops it.
+find_program(PARAADAPT_PVPYTHON pvpython REQUIRED)
+add_test(NAME Pvpython.ParallelAdaptOnPvserver
+  COMMAND ${PARAADAPT_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/TestPvserverAdapt.py" ${plugin}
+    "${data}/cube-linear-00.mesh" "${out}/PvserverAdapt" ${MPIEXEC_EXECUTABLE} ${mpi_extra})
+set_tests_properties(Pvpython.ParallelAdaptOnPvserver PROPERTIES LABELS "pvbatch" TIMEOUT 300)
