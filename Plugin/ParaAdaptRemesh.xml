@@ -8,8 +8,8 @@
         reconnection of a cavity checked with exact orientation predicates. Surface and
         volume are adapted in the same passes: points of a planar patch stay on it, ridge
         points (dihedral angle above Ridge Angle, or a change of the triangles' ref) move
-        along their ridge, corners never move. Triangles with ref -1 (the constrained faces
-        written by Interface Extraction) and their points are left untouched. Under MPI each
+        along their ridge, corners never move. Triangles with a negative ref (-1: the constrained faces
+        written by Interface Extraction; -2: the cuts of Parallel Adapt) and their points are left untouched. Under MPI each
         rank adapts its piece; faces between pieces are frozen. New points take the
         log-Euclidean interpolation of the input metric; the other point arrays are
         interpolated linearly onto the new mesh.

@@ -466,6 +466,7 @@ LevelAdaptResult AdaptInLevels(
         return result;
       }
       pieces = ExtractParts(mesh, partition.part, parts);
+      stats.partWork = partition.partWork;
     }
     mesh = TetMesh();
     stats.partitionSeconds = Now() - start;
@@ -503,6 +504,7 @@ LevelAdaptResult AdaptInLevels(
       }
       stats.finishedTets += outcomes[k].finishedTets;
       stats.slowestPartSeconds = std::max(stats.slowestPartSeconds, outcomes[k].seconds);
+      stats.partSeconds.push_back(outcomes[k].seconds);
       if (outcomes[k].interface.NumberOfTets() > 0)
         interfaces.push_back(std::move(outcomes[k].interface));
     }

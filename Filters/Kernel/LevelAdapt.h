@@ -47,6 +47,8 @@ struct LevelStats
   double seconds = 0.0;            // wall time of the level
   double partitionSeconds = 0.0;   // of which partitioning and extraction
   double slowestPartSeconds = 0.0; // the longest remesh + split of one part
+  std::vector<double> partSeconds;   // per part (this process's), remesh + split
+  std::vector<double> partWork;      // per part, the work it was balanced by
 };
 
 /// What AdaptPart made of one part.

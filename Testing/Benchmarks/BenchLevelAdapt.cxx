@@ -77,6 +77,16 @@ int main(int argc, char** argv)
   if (argc > 7)
     options.minTetsPerPart = std::atof(argv[7]);
   const bool serial = argc > 8 ? std::atoi(argv[8]) != 0 : true;
+  if (const char* verbose = std::getenv("PARAADAPT_VERBOSE"))
+  {
+    options.remesh.verbosity = std::atoi(verbose); // the remesher's lines per pass
+    options.remesh.log = &std::cout;
+  }
+  if (argc > 9 && !ParseWorkMode(argv[9], options.workMode))
+  {
+    std::cerr << "work mode: Anisotropic, Isotropic or Density\n";
+    return 2;
+  }
 
   TetMesh mesh;
   std::string error;
@@ -103,7 +113,7 @@ int main(int argc, char** argv)
   {
     TetMesh copy = mesh;
     const auto start = std::chrono::steady_clock::now();
-    if (!Remesh(copy).ok)
+    if (!Remesh(copy, options.remesh).ok)
       return 1;
     PrintConformity("serial", copy, Seconds(start), kind, scale);
     std::fflush(stdout);
@@ -138,6 +148,24 @@ int main(int argc, char** argv)
       static_cast<long long>(s.domainTets), static_cast<long long>(s.interfaceTets),
       static_cast<long long>(s.totalFinished), s.seconds, s.slowestPartSeconds, s.cores, rate,
       rate / s.cores);
+  }
+  // Time per part against the work it was balanced by (the paper's Table 1).
+  const LevelStats& first = result.levels.front();
+  if (first.partSeconds.size() > 1)
+  {
+    double sum = 0.0, most = 0.0;
+    for (const double t : first.partSeconds)
+    {
+      sum += t;
+      most = std::max(most, t);
+    }
+    std::printf("\nlevel 1, balanced by %s work: part seconds", WorkModeName(options.workMode));
+    for (const double t : first.partSeconds)
+      std::printf(" %.2f", t);
+    std::printf("; max / mean %.3f; part work", most / (sum / first.partSeconds.size()));
+    for (const double w : first.partWork)
+      std::printf(" %.4g", w);
+    std::printf("\n");
   }
   std::printf("\npeak memory %.0f MB (the finished pieces are kept here to "
               "measure them)\n",

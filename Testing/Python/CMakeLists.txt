@@ -90,3 +90,10 @@ add_test(NAME Pvpython.ParallelAdaptOnPvserver
   COMMAND ${PARAADAPT_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/TestPvserverAdapt.py" ${plugin}
     "${data}/cube-linear-00.mesh" "${out}/PvserverAdapt" ${MPIEXEC_EXECUTABLE} ${mpi_extra})
 set_tests_properties(Pvpython.ParallelAdaptOnPvserver PROPERTIES LABELS "pvbatch" TIMEOUT 300)
+# A rank that dies mid-job: the job must end (non-zero, no .pvtu), not hang.
+find_program(PARAADAPT_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME Pvbatch.ParallelAdaptRankDies
+  COMMAND ${PARAADAPT_SYSTEM_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/TestRankDies.py"
+    ${MPIEXEC_EXECUTABLE} ${mpi_extra} -- ${PARAADAPT_PVBATCH} ${plugin}
+    "${data}/cube-linear-00.mesh" "${out}/RankDies")
+set_tests_properties(Pvbatch.ParallelAdaptRankDies PROPERTIES LABELS "pvbatch" TIMEOUT 300)
