@@ -7,6 +7,7 @@
 #include "Metric.h"
 #include "TetMesh.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -37,6 +38,29 @@ inline paraadapt::SymTensor Rotated(const Mat3& r, double l0, double l1, double 
   for (int k = 0; k < 3; ++k)
     e.vectors[k] = { r[0][k], r[1][k], r[2][k] };
   return paraadapt::FromEigen(e);
+}
+
+/// The metric of the isotropic size h at every point.
+inline void SetUniformMetric(paraadapt::TetMesh& mesh, double h)
+{
+  const paraadapt::SymTensor m = paraadapt::IsotropicMetric(h);
+  mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
+  for (paraadapt::Index p = 0; p < mesh.NumberOfPoints(); ++p)
+    std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
+}
+
+/// The summed signed volume of the live tets.
+inline double TotalVolume(const paraadapt::TetMesh& mesh)
+{
+  double v = 0.0;
+  for (paraadapt::Index t = 0; t < mesh.TetCapacity(); ++t)
+    if (mesh.IsTetAlive(t))
+    {
+      const paraadapt::Index* w = mesh.Tet(t);
+      v += paraadapt::TetVolume(
+        mesh.PointPtr(w[0]), mesh.PointPtr(w[1]), mesh.PointPtr(w[2]), mesh.PointPtr(w[3]));
+    }
+  return v;
 }
 
 /// The centroid of tet t.

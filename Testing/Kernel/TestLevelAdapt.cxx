@@ -4,6 +4,7 @@
 // be one valid conforming mesh of the cube.
 #include "ConformityReport.h"
 #include "Interface.h"
+#include "KernelTestUtilities.h"
 #include "LevelAdapt.h"
 #include "MeshFixtures.h"
 #include "MeshPacking.h"
@@ -20,28 +21,12 @@ using namespace paraadapt;
 
 namespace
 {
-/// Sets the metric of the size h everywhere, and the adjacency the steps need.
+/// The metric of the size h everywhere, and the adjacency the steps need.
 void SetUniformMetric(TetMesh& mesh, double h)
 {
+  paraadapt_test::SetUniformMetric(mesh, h);
   if (!mesh.HasAdjacency())
     mesh.BuildAdjacency();
-  const SymTensor m = IsotropicMetric(h);
-  mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
-  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-    std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
-}
-
-double Volume(const TetMesh& mesh)
-{
-  double v = 0.0;
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    if (mesh.IsTetAlive(t))
-    {
-      const Index* w = mesh.Tet(t);
-      v += TetVolume(
-        mesh.PointPtr(w[0]), mesh.PointPtr(w[1]), mesh.PointPtr(w[2]), mesh.PointPtr(w[3]));
-    }
-  return v;
 }
 
 int CountRef(const TetMesh& mesh, int ref)
@@ -258,7 +243,7 @@ TEST(LevelAdapt, PiecesFormOneConformingMeshOfTheCube)
   EXPECT_EQ(all.NumberOfTets(), finished);
   const ConformityReport r = EvaluateConformity(all, nullptr, nullptr);
   EXPECT_TRUE(r.IsValid()) << r.Format();
-  EXPECT_NEAR(Volume(all), 1.0, 1e-12);
+  EXPECT_NEAR(paraadapt_test::TotalVolume(all), 1.0, 1e-12);
   EXPECT_GT(double(r.lengthUnit) / r.edges, 0.9) << r.Format();
   EXPECT_GT(r.qualityMin, 0.15) << r.Format(); // no degenerate tet along the frozen cuts
   // The surface is the cube's, each of its triangles once.

@@ -19,28 +19,11 @@
 
 using namespace paraadapt;
 
+using paraadapt_test::SetUniformMetric;
+using paraadapt_test::TotalVolume;
+
 namespace
 {
-void SetUniformMetric(TetMesh& mesh, double h)
-{
-  const SymTensor m = IsotropicMetric(h);
-  mesh.metric.resize(6 * std::size_t(mesh.NumberOfPoints()));
-  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-    std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
-}
-
-double TotalVolume(const TetMesh& mesh)
-{
-  double v = 0.0;
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    if (mesh.IsTetAlive(t))
-    {
-      const Index* w = mesh.Tet(t);
-      v += TetVolume(mesh.PointPtr(w[0]), mesh.PointPtr(w[1]), mesh.PointPtr(w[2]), mesh.PointPtr(w[3]));
-    }
-  return v;
-}
-
 /// Every surface triangle of the unit cube lies on one face plane, with the
 /// reference of that face (MakeCubeMesh: 1..6 for x=0, x=1, y=0, ...).
 void ExpectCubeSurface(const TetMesh& mesh)
