@@ -10,6 +10,7 @@ to a .pvtu, then checked from the files alone.
 - the conformity report of the .pvtu read back by ParaView (points merged by
   Clean to Grid): valid, and the unit-edge share at least <min unit %>;
 - the per-level table: sizes add up, the last interface is empty;
+- with 2 ranks, the input held by rank 0 alone gives the same levels;
 - the digest of the per-level figures, written by the first run and compared
   by the second (1 rank x 2 threads against 2 ranks x 1 thread: the same);
 - an existing output is not replaced without Overwrite, a failed run leaves
@@ -149,6 +150,22 @@ if rank == 0 and rows:
     else:
         with open(digest_file, "w") as f:
             json.dump(digest, f)
+
+# ---- a rank that holds no input cells (the reader puts the mesh on rank 0) ----
+if ranks > 1:
+    lopsided_pvtu = os.path.join(out_dir, "lopsided.pvtu")
+    undistributed = AnalyticMetric(Input=OpenDataFile(mesh_file), MetricName=metric_name,
+                                   Complexity=complexity)
+    lopsided = ParallelAdapt(Input=undistributed, Metric=["POINTS", "metric"], FileName=lopsided_pvtu,
+                             Overwrite=1, ThreadsPerRank=threads, MinimumTetsPerPart=2000)
+    lopsided.UpdatePipeline()
+    other = servermanager.Fetch(lopsided, 0, None, 1)
+    finished = [other.GetColumnByName("finished_tets").GetValue(r) for r in range(other.GetNumberOfRows())]
+    if rank == 0:
+        print("input on rank 0 only: finished per level %s" % finished)
+    if finished != col["finished_tets"]:
+        failures.append("with the input on one rank the levels differ: %s against %s"
+                        % (finished, col["finished_tets"]))
 
 # ---- existing and unwritable outputs ----
 before = open(pvtu).read() if rank == 0 else None
