@@ -44,13 +44,21 @@ bool TooClose(RemeshState& state, Index a, Index b, Index t, const Point3& p, co
   const TetMesh& mesh = state.Mesh;
   bool closed = false;
   if (!state.Shell(a, b, t, state.TetsA, state.RingA, closed))
+  {
+    if (state.Options.verbosity >= 3 && state.Options.log)
+      *state.Options.log << "split refused: shell over 64 tets\n";
     return true;
+  }
   for (const Index c : state.RingA)
   {
     const double* x = mesh.PointPtr(c);
     const double d[3] = { x[0] - p[0], x[1] - p[1], x[2] - p[2] };
     if (LengthAt(m, d) < state.Options.insertionDistance)
+    {
+      if (state.Options.verbosity >= 3 && state.Options.log)
+        *state.Options.log << "split refused: too close\n";
       return true;
+    }
   }
   return false;
 }
@@ -179,11 +187,7 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t)
   const SymTensor m = state.Background.Evaluate(p.data(), hint);
   Index q = InvalidIndex;
   if (TooClose(state, a, b, t, p, m))
-  {
-    if (state.Options.verbosity >= 3 && state.Options.log)
-      *state.Options.log << "split refused: too close\n";
     return false;
-  }
   CavityState result = state.Options.delaunayInsertion
     ? state.Cavity.BuildEdgeCavity(mesh, p.data(), m, a, b, t)
     : CavityState::OnSurface;
