@@ -36,21 +36,13 @@ vtkCxxSetObjectMacro(vtkInterfaceExtractionFilter, Controller, vtkMultiProcessCo
 
 namespace
 {
-int Ranks(vtkMultiProcessController* c)
-{
-  return c ? c->GetNumberOfProcesses() : 1;
-}
-int Rank(vtkMultiProcessController* c)
-{
-  return c ? c->GetLocalProcessId() : 0;
-}
 
 /// Points of several parts, also when the parts meet on another rank: piece
 /// boundary points tell the owner of their id the part they see here.
 void MarkSharedAcrossRanks(const TetMesh& mesh, const std::vector<int>& firstPart,
   std::vector<char>& several, vtkMultiProcessController* c)
 {
-  const int ranks = Ranks(c);
+  const int ranks = Exchange::RanksOf(c);
   if (ranks < 2)
   {
     return;
@@ -64,7 +56,7 @@ void MarkSharedAcrossRanks(const TetMesh& mesh, const std::vector<int>& firstPar
       const GlobalId g = mesh.pointGlobalIds[p];
       auto& o = out[Exchange::OwnerOf(g, ranks)];
       // A point already of several parts here sends -1: it is shared whatever the others say.
-      o.insert(o.end(), { g, several[p] ? -1 : firstPart[p], Rank(c), p });
+      o.insert(o.end(), { g, several[p] ? -1 : firstPart[p], Exchange::RankOf(c), p });
     }
   }
   const std::vector<long long> in = Exchange::AllToAll(out, c);
@@ -112,7 +104,7 @@ std::array<GlobalId, 3> GlobalFace(const TetMesh& mesh, Index a, Index b, Index 
 std::vector<char> MatchFacesAcrossRanks(
   TetMesh& mesh, const std::vector<char>& keep, vtkMultiProcessController* c)
 {
-  const int ranks = Ranks(c);
+  const int ranks = Exchange::RanksOf(c);
   std::vector<char> cut(mesh.tetVertices.size(), 0);
   if (ranks < 2)
   {
@@ -123,7 +115,7 @@ std::vector<char> MatchFacesAcrossRanks(
   std::vector<std::vector<long long>> out(ranks);
   auto send = [&](const std::array<GlobalId, 3>& g, long long side, long long id, long long ref) {
     auto& o = out[Exchange::OwnerOf(Exchange::Combine(Exchange::Combine(g[0], g[1]), g[2]), ranks)];
-    o.insert(o.end(), { g[0], g[1], g[2], side, Rank(c), id, ref });
+    o.insert(o.end(), { g[0], g[1], g[2], side, Exchange::RankOf(c), id, ref });
   };
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {

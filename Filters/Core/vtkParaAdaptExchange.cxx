@@ -132,6 +132,16 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkParaAdaptExchange::MoveCells(vtkUnstruct
   return result;
 }
 
+int vtkParaAdaptExchange::RankOf(vtkMultiProcessController* controller)
+{
+  return controller ? controller->GetLocalProcessId() : 0;
+}
+
+int vtkParaAdaptExchange::RanksOf(vtkMultiProcessController* controller)
+{
+  return controller ? controller->GetNumberOfProcesses() : 1;
+}
+
 int vtkParaAdaptExchange::OwnerOf(std::uint64_t key, int ranks)
 {
   key += 0x9e3779b97f4a7c15ULL;

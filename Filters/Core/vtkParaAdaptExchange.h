@@ -50,6 +50,10 @@ public:
   static vtkSmartPointer<vtkUnstructuredGrid> MoveCells(vtkUnstructuredGrid* grid,
     const std::vector<int>& rankOfCell, vtkMultiProcessController* controller);
 
+  /// This process's rank and the number of ranks; 0 and 1 without a controller.
+  static int RankOf(vtkMultiProcessController* controller);
+  static int RanksOf(vtkMultiProcessController* controller);
+
   /// A rank chosen by a well-mixed hash of `key`: spreads keyed records evenly.
   static int OwnerOf(std::uint64_t key, int ranks);
 

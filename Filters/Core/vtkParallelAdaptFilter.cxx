@@ -66,16 +66,6 @@ double Now()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-int RankOf(vtkMultiProcessController* c)
-{
-  return c ? c->GetLocalProcessId() : 0;
-}
-
-int RanksOf(vtkMultiProcessController* c)
-{
-  return c ? c->GetNumberOfProcesses() : 1;
-}
-
 void SendBlob(vtkMultiProcessController* c, const std::vector<char>& blob, int to)
 {
   const vtkIdType size = static_cast<vtkIdType>(blob.size());
@@ -103,7 +93,7 @@ void RemoveEmptyDirectory(const std::string& path)
 
 bool AnyRank(bool flag, vtkMultiProcessController* c)
 {
-  return RanksOf(c) > 1 ? Exchange::AnyRank(flag, c) : flag;
+  return Exchange::RanksOf(c) > 1 ? Exchange::AnyRank(flag, c) : flag;
 }
 
 /// Faces this piece shares with a piece of another rank (per 4 t + f), by
@@ -111,7 +101,7 @@ bool AnyRank(bool flag, vtkMultiProcessController* c)
 std::vector<char> FacesSharedWithOtherRanks(const TetMesh& mesh, vtkMultiProcessController* c)
 {
   std::vector<char> shared(mesh.tetVertices.size(), 0);
-  const int ranks = RanksOf(c);
+  const int ranks = Exchange::RanksOf(c);
   if (ranks < 2)
     return shared;
   std::vector<std::vector<long long>> out(ranks);
@@ -128,7 +118,7 @@ std::vector<char> FacesSharedWithOtherRanks(const TetMesh& mesh, vtkMultiProcess
       std::sort(g.begin(), g.end());
       auto& o =
         out[Exchange::OwnerOf(Exchange::Combine(Exchange::Combine(g[0], g[1]), g[2]), ranks)];
-      o.insert(o.end(), { g[0], g[1], g[2], RankOf(c), 4LL * t + f });
+      o.insert(o.end(), { g[0], g[1], g[2], Exchange::RankOf(c), 4LL * t + f });
     }
   }
   const std::vector<long long> in = Exchange::AllToAll(out, c);
@@ -305,8 +295,8 @@ vtkTable* vtkParallelAdaptFilter::GetLevelTable()
 int vtkParallelAdaptFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkMultiProcessController* c = RanksOf(this->Controller) > 1 ? this->Controller : nullptr;
-  const int rank = RankOf(c), ranks = RanksOf(c);
+  vtkMultiProcessController* c = Exchange::RanksOf(this->Controller) > 1 ? this->Controller : nullptr;
+  const int rank = Exchange::RankOf(c), ranks = Exchange::RanksOf(c);
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
