@@ -327,46 +327,48 @@ double MeanRatioQuality(const double* p[4], const SymTensor* m[4])
   return MeanRatioQuality(p, m, det);
 }
 
-double MeanRatioQuality(const double* p[4], const SymTensor* m[4], const double det[4])
+namespace
 {
-  int best = 0;
-  double bestDet = det[0];
-  for (int k = 1; k < 4; ++k)
-  {
-    const double d = det[k];
-    if (d > bestDet)
-    {
-      best = k;
-      bestDet = d;
-    }
-  }
-  const double volume = TetVolume(p[0], p[1], p[2], p[3]);
-  const double lmsq = SumSquaredEdgeLengths(p, *m[best]) / 6.0;
-  if (!(lmsq > 0.0))
-  {
-    return 0.0; // all four points coincide: as flat as it gets
-  }
-  const double veq = 1.0 / (6.0 * std::sqrt(2.0));
-  const double vm = std::fabs(volume) * std::sqrt(bestDet);
-  const double r = std::cbrt(vm / veq);
-  const double q = r * r / lmsq;
-  return volume < 0.0 ? -q : q;
-}
+/// What both forms of the mean ratio need: the signed volume, the mean
+/// squared edge length in the corner metric of largest determinant, and the
+/// ratio |K| sqrt(det M) / |K_eq| of the volume to the regular unit tet's.
+struct MeanRatioTerms
+{
+  double volume, lmsq, ratio;
+};
 
-double MeanRatioQualityCubed(const double* p[4], const SymTensor* m[4], const double det[4])
+MeanRatioTerms MeanRatioOf(const double* p[4], const SymTensor* m[4], const double det[4])
 {
   int best = 0;
   for (int k = 1; k < 4; ++k)
     if (det[k] > det[best])
       best = k;
-  const double volume = TetVolume(p[0], p[1], p[2], p[3]);
-  const double lmsq = SumSquaredEdgeLengths(p, *m[best]) / 6.0;
-  if (!(lmsq > 0.0))
-    return 0.0;
+  MeanRatioTerms terms;
+  terms.volume = TetVolume(p[0], p[1], p[2], p[3]);
+  terms.lmsq = SumSquaredEdgeLengths(p, *m[best]) / 6.0;
   const double veq = 1.0 / (6.0 * std::sqrt(2.0));
-  const double x = std::fabs(volume) * std::sqrt(det[best]) / veq;
-  const double q3 = x * x / (lmsq * lmsq * lmsq);
-  return volume < 0.0 ? -q3 : q3;
+  terms.ratio = std::fabs(terms.volume) * std::sqrt(det[best]) / veq;
+  return terms;
+}
+} // namespace
+
+double MeanRatioQuality(const double* p[4], const SymTensor* m[4], const double det[4])
+{
+  const MeanRatioTerms t = MeanRatioOf(p, m, det);
+  if (!(t.lmsq > 0.0))
+    return 0.0; // all four points coincide: as flat as it gets
+  const double r = std::cbrt(t.ratio);
+  const double q = r * r / t.lmsq;
+  return t.volume < 0.0 ? -q : q;
+}
+
+double MeanRatioQualityCubed(const double* p[4], const SymTensor* m[4], const double det[4])
+{
+  const MeanRatioTerms t = MeanRatioOf(p, m, det);
+  if (!(t.lmsq > 0.0))
+    return 0.0;
+  const double q3 = t.ratio * t.ratio / (t.lmsq * t.lmsq * t.lmsq);
+  return t.volume < 0.0 ? -q3 : q3;
 }
 
 double QualityQM(const double* p[4], const SymTensor& m)

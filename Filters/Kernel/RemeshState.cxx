@@ -66,26 +66,34 @@ double RemeshState::MetricDeterminant(Index p) const
   return d;
 }
 
+namespace
+{
+/// The corners of a tet as the quality functions take them.
+struct Corners
+{
+  const double* p[4];
+  const SymTensor* m[4];
+  double det[4];
+  Corners(const RemeshState& s, Index a, Index b, Index c, Index d)
+    : p{ s.Mesh.PointPtr(a), s.Mesh.PointPtr(b), s.Mesh.PointPtr(c), s.Mesh.PointPtr(d) }
+    , m{ &s.MetricRef(a), &s.MetricRef(b), &s.MetricRef(c), &s.MetricRef(d) }
+    , det{ s.MetricDeterminant(a), s.MetricDeterminant(b), s.MetricDeterminant(c),
+      s.MetricDeterminant(d) }
+  {
+  }
+};
+} // namespace
+
 double RemeshState::Quality(const Index* v) const
 {
-  const double* p[4] = { this->Mesh.PointPtr(v[0]), this->Mesh.PointPtr(v[1]),
-    this->Mesh.PointPtr(v[2]), this->Mesh.PointPtr(v[3]) };
-  const SymTensor* m[4] = { &this->MetricRef(v[0]), &this->MetricRef(v[1]),
-    &this->MetricRef(v[2]), &this->MetricRef(v[3]) };
-  const double det[4] = { this->MetricDeterminant(v[0]), this->MetricDeterminant(v[1]),
-    this->MetricDeterminant(v[2]), this->MetricDeterminant(v[3]) };
-  return MeanRatioQuality(p, m, det);
+  Corners k(*this, v[0], v[1], v[2], v[3]);
+  return MeanRatioQuality(k.p, k.m, k.det);
 }
 
 double RemeshState::QualityCubed(Index a, Index b, Index c, Index d) const
 {
-  const double* p[4] = { this->Mesh.PointPtr(a), this->Mesh.PointPtr(b), this->Mesh.PointPtr(c),
-    this->Mesh.PointPtr(d) };
-  const SymTensor* m[4] = { &this->MetricRef(a), &this->MetricRef(b), &this->MetricRef(c),
-    &this->MetricRef(d) };
-  const double det[4] = { this->MetricDeterminant(a), this->MetricDeterminant(b),
-    this->MetricDeterminant(c), this->MetricDeterminant(d) };
-  return MeanRatioQualityCubed(p, m, det);
+  Corners k(*this, a, b, c, d);
+  return MeanRatioQualityCubed(k.p, k.m, k.det);
 }
 
 bool RemeshState::Positive(Index a, Index b, Index c, Index d) const
