@@ -1,6 +1,5 @@
 #include "vtkParallelAdaptFilter.h"
 
-#include "Hilbert.h"
 #include "Interface.h"
 #include "LevelAdapt.h"
 #include "MeshPacking.h"
@@ -37,7 +36,6 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -253,15 +251,6 @@ bool WriteSummary(
   return true;
 }
 
-/// What one rank did in one level.
-struct LevelWork
-{
-  TetMesh interface; // merged over this rank's parts
-  long long finishedTets = 0;
-  double slowestPart = 0.0;
-  bool failed = false;
-  std::string error;
-};
 } // namespace
 
 vtkParallelAdaptFilter::vtkParallelAdaptFilter()
@@ -295,7 +284,8 @@ vtkTable* vtkParallelAdaptFilter::GetLevelTable()
 int vtkParallelAdaptFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkMultiProcessController* c = Exchange::RanksOf(this->Controller) > 1 ? this->Controller : nullptr;
+  vtkMultiProcessController* c =
+    Exchange::RanksOf(this->Controller) > 1 ? this->Controller : nullptr;
   const int rank = Exchange::RankOf(c), ranks = Exchange::RanksOf(c);
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
@@ -471,50 +461,22 @@ int vtkParallelAdaptFilter::RequestData(
 
   // ---- the levels ----
   std::vector<std::string> written; // this rank's pieces, relative to the .pvtu
+  std::string writeError;
   std::mutex writeMutex;
-  auto runLevel = [&](int level, std::vector<TetMesh>& parts, const std::vector<int>& ids)
+  const paraadapt::FinishedPieceSink writePiece = [&](TetMesh& finished, int level, int part)
   {
-    LevelWork work;
-    std::vector<paraadapt::PartOutcome> outcomes(parts.size());
-    std::vector<std::string> errors(parts.size());
-    std::vector<char> failed(parts.size(), 0);
-    paraadapt::ParallelForEach(static_cast<int>(parts.size()), threads,
-      [&](int k)
-      {
-        if (!paraadapt::AdaptPart(parts[k], options, level, ids[k], outcomes[k], errors[k]))
-        {
-          failed[k] = 1;
-          return;
-        }
-        TetMesh& finished = outcomes[k].finished;
-        outcomes[k].finishedTets = finished.NumberOfTets();
-        if (finished.NumberOfTets() > 0)
-        {
-          const std::string name =
-            stem + "_" + std::to_string(level) + "_" + std::to_string(ids[k]) + ".vtu";
-          std::lock_guard<std::mutex> lock(writeMutex); // VTK's writers, one at a time
-          if (!WritePiece(finished, scratchDir + "/" + name, errors[k]))
-            failed[k] = 1;
-          else
-            written.push_back(name);
-        }
-        finished = TetMesh(); // out of core: the finished tets leave memory now
-      });
-    std::vector<TetMesh> interfaces;
-    for (std::size_t k = 0; k < parts.size(); ++k)
+    const std::string name =
+      stem + "_" + std::to_string(level) + "_" + std::to_string(part) + ".vtu";
+    std::lock_guard<std::mutex> lock(writeMutex); // VTK's writers, one at a time
+    std::string failure;
+    if (!WritePiece(finished, scratchDir + "/" + name, failure))
     {
-      if (failed[k] && !work.failed)
-      {
-        work.failed = true;
-        work.error = errors[k];
-      }
-      work.finishedTets += outcomes[k].finishedTets;
-      work.slowestPart = std::max(work.slowestPart, outcomes[k].seconds);
-      if (outcomes[k].interface.NumberOfTets() > 0)
-        interfaces.push_back(std::move(outcomes[k].interface));
+      if (writeError.empty())
+        writeError = failure;
+      return false;
     }
-    work.interface = paraadapt::MergeByGlobalId(interfaces);
-    return work;
+    written.push_back(name);
+    return true;
   };
 
   std::vector<paraadapt::LevelStats> levels;
@@ -557,27 +519,27 @@ int vtkParallelAdaptFilter::RequestData(
     long long domain = 0;
     for (const TetMesh& m : myParts)
       domain += m.NumberOfTets();
-    LevelWork work = runLevel(level, myParts, myIds);
-    myParts.clear();
+    paraadapt::LevelRun work = paraadapt::RunLevel(myParts, myIds, options, level, writePiece);
     myIds.clear();
-    failed = AnyRank(work.failed, c);
+    failed = AnyRank(!work.ok, c);
     if (failed)
     {
-      if (work.failed)
-        vtkErrorMacro(<< work.error);
+      if (!work.ok)
+        vtkErrorMacro(<< (writeError.empty() ? work.error : writeError));
       else
         vtkErrorMacro("another rank failed at level " << level << ": see its message");
       break;
     }
     // Per-level figures, summed over the ranks.
-    double figures[3] = { static_cast<double>(domain), static_cast<double>(work.finishedTets),
-      0.0 };
-    double slowest = work.slowestPart;
+    double figures[2] = { static_cast<double>(domain), static_cast<double>(work.finishedTets) };
+    double slowest = 0.0;
+    for (const double t : work.partSeconds)
+      slowest = std::max(slowest, t);
     if (c)
     {
-      double sums[3];
-      c->AllReduce(figures, sums, 3, vtkCommunicator::SUM_OP);
-      std::copy(sums, sums + 3, figures);
+      double sums[2];
+      c->AllReduce(figures, sums, 2, vtkCommunicator::SUM_OP);
+      std::copy(sums, sums + 2, figures);
       double most = slowest;
       c->AllReduce(&slowest, &most, 1, vtkCommunicator::MAX_OP);
       slowest = most;
@@ -614,19 +576,7 @@ int vtkParallelAdaptFilter::RequestData(
     if (rank == 0)
     {
       stats.interfaceTets = next.NumberOfTets();
-      if (next.NumberOfTets() > 0)
-      {
-        const std::vector<double> density =
-          paraadapt::ComputeTetWork(next, paraadapt::WorkMode::Density);
-        double estimate = 0.0;
-        for (const double d : density)
-          estimate += d;
-        estimate *= 6.0 * std::sqrt(2.0); // unit regular tets per unit of density
-        nextParts = paraadapt::PartsForLevel(estimate, options.minTetsPerPart, parts);
-        if (level + 1 >= options.maxLevels || next.NumberOfTets() >= 0.9 * stats.domainTets)
-          nextParts = 1; // the last level, or an interface that does not shrink
-        nextParts = static_cast<int>(std::min<long long>(nextParts, next.NumberOfTets()));
-      }
+      nextParts = paraadapt::NextLevelParts(next, stats.domainTets, level, parts, options);
       stats.seconds = Now() - levelStart;
       levels.push_back(stats);
       if (this->Verbosity > 0)
@@ -653,25 +603,12 @@ int vtkParallelAdaptFilter::RequestData(
     if (rank == 0)
     {
       std::vector<TetMesh> pieces;
-      if (parts == 1)
-        pieces.push_back(std::move(next));
-      else
+      if (!paraadapt::CutLevel(next, level + 1, parts, options.workMode, pieces, nullptr, error))
       {
-        paraadapt::HilbertRenumber(next);
-        next.BuildAdjacency();
-        const std::vector<double> weights = paraadapt::ComputeTetWork(next, options.workMode);
-        paraadapt::PartitionResult partition;
-        if (!paraadapt::PartitionTets(
-              next, weights, parts, paraadapt::PartitionMethod::BFSRestart, partition))
-        {
-          // Cannot happen with a valid interface; one part is always possible.
-          vtkWarningMacro(<< "level " << level + 1 << ": " << partition.error
-                          << "; one part instead");
-          parts = 1;
-          pieces.push_back(std::move(next));
-        }
-        else
-          pieces = paraadapt::ExtractParts(next, partition.part, parts);
+        // Cannot happen with a valid interface; one part is always possible.
+        vtkWarningMacro(<< error << "; one part instead");
+        parts = 1;
+        pieces.push_back(std::move(next));
       }
       next = TetMesh();
       std::vector<int> counts(ranks, 0);

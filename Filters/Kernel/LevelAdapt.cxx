@@ -177,28 +177,29 @@ void CanonicalOrder(TetMesh& mesh)
       return mesh.Point(a) < mesh.Point(b);
     });
   RenumberPoints(mesh, points);
-  // Tets and triangles by their sorted vertices, then their refs.
-  auto sortedTet = [&](Index t)
+  // Tets and triangles by their sorted vertices, then their refs (keys made
+  // once, not in every comparison).
+  std::vector<std::array<Index, 5>> tetKeys(mesh.TetCapacity());
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {
-    std::array<Index, 5> k = { mesh.Tet(t)[0], mesh.Tet(t)[1], mesh.Tet(t)[2], mesh.Tet(t)[3], 0 };
-    std::sort(k.begin(), k.begin() + 4);
-    k[4] = mesh.tetRefs[t];
-    return k;
-  };
+    const Index* v = mesh.Tet(t);
+    tetKeys[t] = { v[0], v[1], v[2], v[3], mesh.tetRefs[t] };
+    std::sort(tetKeys[t].begin(), tetKeys[t].begin() + 4);
+  }
   std::vector<Index> tets(mesh.TetCapacity());
   std::iota(tets.begin(), tets.end(), Index(0));
-  std::sort(
-    tets.begin(), tets.end(), [&](Index a, Index b) { return sortedTet(a) < sortedTet(b); });
+  std::sort(tets.begin(), tets.end(), [&](Index a, Index b) { return tetKeys[a] < tetKeys[b]; });
   mesh.PermuteTets(tets);
-  std::vector<Index> triangles(mesh.TriangleCapacity());
-  std::iota(triangles.begin(), triangles.end(), Index(0));
-  auto sortedTriangle = [&](Index s)
+  std::vector<std::array<Index, 5>> triangleKeys(mesh.TriangleCapacity());
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
   {
     const FaceKey f = SortedFace(mesh.Triangle(s));
-    return std::array<Index, 5>{ f[0], f[1], f[2], mesh.triRefs[s], Parity(mesh.Triangle(s)) };
-  };
+    triangleKeys[s] = { f[0], f[1], f[2], mesh.triRefs[s], Parity(mesh.Triangle(s)) };
+  }
+  std::vector<Index> triangles(mesh.TriangleCapacity());
+  std::iota(triangles.begin(), triangles.end(), Index(0));
   std::sort(triangles.begin(), triangles.end(),
-    [&](Index a, Index b) { return sortedTriangle(a) < sortedTriangle(b); });
+    [&](Index a, Index b) { return triangleKeys[a] < triangleKeys[b]; });
   std::vector<Index> vertices(mesh.triVertices.size());
   std::vector<int> refs(mesh.triRefs.size());
   for (std::size_t i = 0; i < triangles.size(); ++i)
@@ -325,9 +326,13 @@ TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces)
   }
   out.BuildAdjacency();
 
-  // Faces that are interior now: their cut (negative) triangles go.
-  std::unordered_set<FaceKey, FaceKeyHash> interior;
-  for (Index t = 0; t < out.TetCapacity(); ++t)
+  // Constrained faces that are interior now (the cuts between the pieces):
+  // their triangles go. Only the constrained faces are hashed, not every face.
+  std::unordered_set<FaceKey, FaceKeyHash> constrained, interior;
+  for (const Tri& tri : triangles)
+    if (IsConstrainedRef(tri.ref))
+      constrained.insert(SortedFace(tri.v));
+  for (Index t = 0; !constrained.empty() && t < out.TetCapacity(); ++t)
   {
     for (int f = 0; f < 4; ++f)
     {
@@ -336,7 +341,9 @@ TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces)
       const Index* v = out.Tet(t);
       const Index face[3] = { v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
         v[TetMesh::FaceVertex(f, 2)] };
-      interior.insert(SortedFace(face));
+      const FaceKey key = SortedFace(face);
+      if (constrained.count(key))
+        interior.insert(key);
     }
   }
   std::unordered_set<FaceKey, FaceKeyHash> kept; // key with the parity and sign folded in
@@ -404,6 +411,97 @@ void ParallelForEach(int count, int threads, const std::function<void(int)>& tas
     std::rethrow_exception(failure);
 }
 
+double EstimatedTets(const TetMesh& mesh)
+{
+  const std::vector<double> density = ComputeTetWork(mesh, WorkMode::Density);
+  return 6.0 * std::sqrt(2.0) * std::accumulate(density.begin(), density.end(), 0.0);
+}
+
+int NextLevelParts(const TetMesh& interface, std::int64_t domainTets, int level, int parts,
+  const LevelAdaptOptions& options)
+{
+  const Index tets = interface.NumberOfTets();
+  if (tets == 0)
+    return 0;
+  if (level + 1 >= options.maxLevels || tets >= 0.9 * domainTets)
+    return 1;
+  const int next = PartsForLevel(EstimatedTets(interface), options.minTetsPerPart, parts);
+  return static_cast<int>(std::min<Index>(next, tets));
+}
+
+bool CutLevel(TetMesh& domain, int level, int parts, WorkMode mode, std::vector<TetMesh>& pieces,
+  std::vector<double>* partWork, std::string& error)
+{
+  pieces.clear();
+  if (parts <= 1)
+  {
+    pieces.push_back(std::move(domain));
+    domain = TetMesh();
+    return true;
+  }
+  if (level > 1)
+  {
+    HilbertRenumber(domain);
+    domain.BuildAdjacency();
+  }
+  PartitionResult partition;
+  const PartitionMethod method =
+    level == 1 ? PartitionMethod::Hilbert : PartitionMethod::BFSRestart;
+  if (!PartitionTets(domain, ComputeTetWork(domain, mode), parts, method, partition))
+  {
+    error = "level " + std::to_string(level) + ": " + partition.error;
+    return false;
+  }
+  pieces = ExtractParts(domain, partition.part, parts);
+  if (partWork)
+    *partWork = partition.partWork;
+  domain = TetMesh();
+  return true;
+}
+
+LevelRun RunLevel(std::vector<TetMesh>& pieces, const std::vector<int>& ids,
+  const LevelAdaptOptions& options, int level, const FinishedPieceSink& sink)
+{
+  LevelRun run;
+  std::vector<PartOutcome> outcomes(pieces.size());
+  std::vector<std::string> errors(pieces.size());
+  std::vector<char> failed(pieces.size(), 0);
+  ParallelForEach(static_cast<int>(pieces.size()), options.threads,
+    [&](int k)
+    {
+      if (!AdaptPart(pieces[k], options, level, ids[k], outcomes[k], errors[k]))
+      {
+        failed[k] = 1;
+        return;
+      }
+      const Index finished = outcomes[k].finished.NumberOfTets();
+      if (finished > 0 && !sink(outcomes[k].finished, level, ids[k]))
+      {
+        failed[k] = 1;
+        errors[k] = "the output of part " + std::to_string(ids[k]) + " of level " +
+          std::to_string(level) + " could not be stored";
+      }
+      outcomes[k].finished = TetMesh(); // out of core: its memory goes now
+      outcomes[k].finishedTets = finished;
+    });
+  std::vector<TetMesh> interfaces;
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+  {
+    if (failed[k] && run.ok)
+    {
+      run.ok = false;
+      run.error = errors[k];
+    }
+    run.finishedTets += outcomes[k].finishedTets;
+    run.partSeconds.push_back(outcomes[k].seconds);
+    if (outcomes[k].interface.NumberOfTets() > 0)
+      interfaces.push_back(std::move(outcomes[k].interface));
+  }
+  pieces.clear();
+  run.interface = MergeByGlobalId(interfaces);
+  return run;
+}
+
 LevelAdaptResult AdaptInLevels(
   TetMesh& mesh, const LevelAdaptOptions& options, const FinishedPieceSink& sink)
 {
@@ -426,98 +524,40 @@ LevelAdaptResult AdaptInLevels(
   if (mesh.NumberOfTriangles() == 0)
     mesh.AddMissingBoundaryTriangles(0);
 
-  int parts = std::max(1, opts.parts);
-  for (int level = 1; mesh.NumberOfTets() > 0; ++level)
+  int parts = opts.maxLevels <= 1 ? 1 : std::max(1, opts.parts);
+  parts = static_cast<int>(std::min<Index>(parts, mesh.NumberOfTets())); // 0: nothing to do
+  for (int level = 1; parts > 0; ++level)
   {
     const double start = Now();
     LevelStats stats;
     stats.level = level;
-    stats.domainTets = mesh.NumberOfTets();
-    const std::vector<double> density = ComputeTetWork(mesh, WorkMode::Density);
-    // d_M counts volumes of sqrt(det M)^-1; a unit regular tet has 1 / (6 sqrt
-    // 2) of it.
-    stats.estimatedTets =
-      6.0 * std::sqrt(2.0) * std::accumulate(density.begin(), density.end(), 0.0);
-    if (level > 1)
-    {
-      HilbertRenumber(mesh);
-      mesh.BuildAdjacency();
-      parts = PartsForLevel(stats.estimatedTets, opts.minTetsPerPart, parts);
-    }
-    if (level >= opts.maxLevels)
-      parts = 1;
-    parts = static_cast<int>(std::min<Index>(parts, mesh.NumberOfTets()));
-
-    std::vector<TetMesh> pieces;
-    if (parts == 1)
-    {
-      pieces.push_back(std::move(mesh));
-    }
-    else
-    {
-      const std::vector<double> work =
-        opts.workMode == WorkMode::Density ? density : ComputeTetWork(mesh, opts.workMode);
-      PartitionResult partition;
-      const PartitionMethod method =
-        level == 1 ? PartitionMethod::Hilbert : PartitionMethod::BFSRestart;
-      if (!PartitionTets(mesh, work, parts, method, partition))
-      {
-        result.error = "level " + std::to_string(level) + ": " + partition.error;
-        return result;
-      }
-      pieces = ExtractParts(mesh, partition.part, parts);
-      stats.partWork = partition.partWork;
-    }
-    mesh = TetMesh();
-    stats.partitionSeconds = Now() - start;
     stats.parts = parts;
     stats.cores = std::min(parts, std::max(1, opts.threads));
-
-    std::vector<PartOutcome> outcomes(pieces.size());
-    std::vector<std::string> errors(pieces.size());
-    std::vector<char> failed(pieces.size(), 0);
-    ParallelForEach(static_cast<int>(pieces.size()), opts.threads,
-      [&](int k)
-      {
-        if (!AdaptPart(pieces[k], opts, level, k, outcomes[k], errors[k]))
-        {
-          failed[k] = 1;
-          return;
-        }
-        const Index finished = outcomes[k].finished.NumberOfTets();
-        if (finished > 0 && !sink(outcomes[k].finished, level, k))
-        {
-          failed[k] = 1;
-          errors[k] = "the output of part " + std::to_string(k) + " of level " +
-            std::to_string(level) + " could not be stored";
-        }
-        outcomes[k].finished = TetMesh(); // out of core: its memory goes now
-        outcomes[k].finishedTets = finished;
-      });
-    std::vector<TetMesh> interfaces;
-    for (std::size_t k = 0; k < pieces.size(); ++k)
+    stats.domainTets = mesh.NumberOfTets();
+    stats.estimatedTets = EstimatedTets(mesh);
+    std::vector<TetMesh> pieces;
+    if (!CutLevel(mesh, level, parts, opts.workMode, pieces, &stats.partWork, result.error))
+      return result;
+    stats.partitionSeconds = Now() - start;
+    std::vector<int> ids(pieces.size());
+    std::iota(ids.begin(), ids.end(), 0);
+    LevelRun run = RunLevel(pieces, ids, opts, level, sink);
+    if (!run.ok)
     {
-      if (failed[k])
-      {
-        result.error = errors[k];
-        return result;
-      }
-      stats.finishedTets += outcomes[k].finishedTets;
-      stats.slowestPartSeconds = std::max(stats.slowestPartSeconds, outcomes[k].seconds);
-      stats.partSeconds.push_back(outcomes[k].seconds);
-      if (outcomes[k].interface.NumberOfTets() > 0)
-        interfaces.push_back(std::move(outcomes[k].interface));
+      result.error = run.error;
+      return result;
     }
-    outcomes.clear();
-    mesh = MergeByGlobalId(interfaces);
+    mesh = std::move(run.interface);
+    stats.finishedTets = run.finishedTets;
+    stats.partSeconds = run.partSeconds;
+    for (const double t : run.partSeconds)
+      stats.slowestPartSeconds = std::max(stats.slowestPartSeconds, t);
     stats.interfaceTets = mesh.NumberOfTets();
     result.finishedTets += stats.finishedTets;
     stats.totalFinished = result.finishedTets;
     stats.seconds = Now() - start;
     result.levels.push_back(stats);
-    // An interface that does not shrink is finished as one part.
-    if (stats.interfaceTets > 0 && stats.interfaceTets >= 0.9 * stats.domainTets)
-      parts = 1;
+    parts = NextLevelParts(mesh, stats.domainTets, level, parts, opts);
   }
   result.ok = true;
   return result;

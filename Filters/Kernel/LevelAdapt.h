@@ -47,8 +47,8 @@ struct LevelStats
   double seconds = 0.0;            // wall time of the level
   double partitionSeconds = 0.0;   // of which partitioning and extraction
   double slowestPartSeconds = 0.0; // the longest remesh + split of one part
-  std::vector<double> partSeconds;   // per part (this process's), remesh + split
-  std::vector<double> partWork;      // per part, the work it was balanced by
+  std::vector<double> partSeconds; // per part (this process's), remesh + split
+  std::vector<double> partWork;    // per part, the work it was balanced by
 };
 
 /// What AdaptPart made of one part.
@@ -127,10 +127,50 @@ TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces);
 /// and no more than estimatedTets / minTetsPerPart.
 int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous);
 
+/// 6 sqrt(2) x the metric density of the live tets (a unit regular tet has
+/// density 1 / (6 sqrt 2)): about the number of tets once adapted.
+double EstimatedTets(const TetMesh& mesh);
+
+/**
+ * The parts of the level after `level`, whose domain is `interface`: 0 when it
+ * is empty (the loop is done); one at options.maxLevels or when it did not
+ * shrink below 90 % of this level's `domainTets` (so the loop always ends);
+ * otherwise PartsForLevel of its EstimatedTets, never more than its tets.
+ */
+int NextLevelParts(const TetMesh& interface, std::int64_t domainTets, int level, int parts,
+  const LevelAdaptOptions& options);
+
+/**
+ * Cuts a level's domain into `parts` pieces (ExtractParts): level 1 by the
+ * Hilbert order of the points as given, later levels renumbered along the
+ * Hilbert curve and cut by BFS with restart, both weighted by `mode`. One part
+ * is the domain itself. `domain` is consumed; `partWork`, if given, gets the
+ * work of each part. False with `error` when the partition refuses the mesh,
+ * which is then left in `domain` (perhaps renumbered), `pieces` empty.
+ */
+bool CutLevel(TetMesh& domain, int level, int parts, WorkMode mode, std::vector<TetMesh>& pieces,
+  std::vector<double>* partWork, std::string& error);
+
 /// Called with every finished piece as soon as it is finished, possibly from
 /// several threads at once (the callee serialises what must be). The piece
 /// may be moved from. Return false to stop the loop (e.g. the disk is full).
 using FinishedPieceSink = std::function<bool(TetMesh& piece, int level, int part)>;
+
+/// What one process made of its parts of a level.
+struct LevelRun
+{
+  bool ok = true;
+  std::string error;             // the first failing part's, when !ok
+  TetMesh interface;             // the parts' interfaces, merged
+  std::int64_t finishedTets = 0; // handed to the sink
+  std::vector<double> partSeconds;
+};
+
+/// AdaptPart on every piece (part numbers `ids`), options.threads at a time;
+/// each finished piece goes to `sink` at once and leaves memory. `pieces` are
+/// consumed.
+LevelRun RunLevel(std::vector<TetMesh>& pieces, const std::vector<int>& ids,
+  const LevelAdaptOptions& options, int level, const FinishedPieceSink& sink);
 
 struct LevelAdaptResult
 {

@@ -179,9 +179,10 @@ TEST(LevelAdapt, DropMirroredTrianglesKeepsASurfaceOnOneSideOfACut)
 
 TEST(LevelAdapt, CavityCorrectionEnlargesTheInterfaceWhereTheMeshIsTooCoarse)
 {
-  TetMesh mesh = MakeCubeMesh(4);
-  SetUniformMetric(mesh,
-    0.05); // every edge far too long: insertions everywhere
+  // Cells of 1/8 against a size of 0.08: every edge too long (insertions
+  // everywhere), on a part wide enough for the cavities to stay near the cut.
+  TetMesh mesh = MakeCubeMesh(8);
+  SetUniformMetric(mesh, 0.08);
   std::vector<int> part(mesh.TetCapacity());
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
     part[t] = mesh.PointPtr(mesh.Tet(t)[0])[0] < 0.5 ? 0 : 1;
@@ -198,7 +199,8 @@ TEST(LevelAdapt, CavityCorrectionEnlargesTheInterfaceWhereTheMeshIsTooCoarse)
   }
   EXPECT_GT(nPlain, 0);
   EXPECT_GT(nCorrected, nPlain);
-  EXPECT_LT(nCorrected, pieces[0].NumberOfTets() + 1);
+  // The correction adds cavities around the cut, not the whole part.
+  EXPECT_LT(nCorrected, pieces[0].NumberOfTets()) << nPlain << " plain";
   // A part without cut faces has no next interface.
   TetMesh whole = MakeCubeMesh(2);
   SetUniformMetric(whole, 0.3);
