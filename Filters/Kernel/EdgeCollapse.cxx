@@ -86,6 +86,43 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
       if (state.PointMark[v[k]] == ofA)
         return false;
   }
+  // No new edge too long (it would be split again): not above the split
+  // length, or, in a mesh still far from unit, not above a's longest edge.
+  // Checked first: it is cheaper than the qualities and refuses most often.
+  {
+    double longestAtA = state.Options.splitLength;
+    if (goal == CollapseGoal::BadTet)
+      longestAtA *= 1.5; // a bad tet is worth a longer edge
+    std::uint32_t seen = state.NextPointStamp();
+    for (const Index t : ball)
+      for (int k = 0; k < 4; ++k)
+      {
+        const Index x = mesh.Tet(t)[k];
+        if (x != a && state.PointMark[x] != seen)
+        {
+          state.PointMark[x] = seen;
+          longestAtA = std::max(longestAtA, state.Length(a, x));
+        }
+      }
+    // The new edges join b to the vertices of the tets of a that lose a.
+    seen = state.NextPointStamp();
+    for (const Index t : ball)
+    {
+      const Index* v = mesh.Tet(t);
+      if (v[0] == b || v[1] == b || v[2] == b || v[3] == b)
+        continue;
+      for (int k = 0; k < 4; ++k)
+      {
+        const Index x = v[k];
+        if (x != a && state.PointMark[x] != seen)
+        {
+          state.PointMark[x] = seen;
+          if (state.Length(b, x) > longestAtA)
+            return false;
+        }
+      }
+    }
+  }
   // The new tets, checked before anything changes. Qualities are compared
   // cubed (no cube root), and the first new tet below the bar ends the test.
   LocalChange& change = state.Change;
@@ -93,8 +130,7 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
   double oldWorst = 8.0;
   for (const Index t : ball)
   {
-    const Index* v = mesh.Tet(t);
-    oldWorst = std::min(oldWorst, state.QualityCubed(v[0], v[1], v[2], v[3]));
+    oldWorst = std::min(oldWorst, state.TetQualityCubed(t));
     change.oldTets.push_back(t);
   }
   // Short edge: never below the old worst unless still good (the ratio of the
@@ -123,33 +159,6 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
   }
   if (change.newTets.empty())
     return false;
-  // No new edge too long (it would be split again): not above the split
-  // length, or, in a mesh still far from unit, not above a's longest edge.
-  {
-    double longestAtA = state.Options.splitLength;
-    if (goal == CollapseGoal::BadTet)
-      longestAtA *= 1.5; // a bad tet is worth a longer edge
-    std::uint32_t seen = state.NextPointStamp();
-    for (const Index t : ball)
-      for (int k = 0; k < 4; ++k)
-      {
-        const Index x = mesh.Tet(t)[k];
-        if (x != a && state.PointMark[x] != seen)
-        {
-          state.PointMark[x] = seen;
-          longestAtA = std::max(longestAtA, state.Length(a, x));
-        }
-      }
-    seen = state.NextPointStamp();
-    for (const auto& w : change.newTets)
-      for (const Index x : w)
-        if (x != b && state.PointMark[x] != seen)
-        {
-          state.PointMark[x] = seen;
-          if (state.Length(b, x) > longestAtA)
-            return false;
-        }
-  }
   // Triangles of a: the two on ab go, the others move to b.
   if (edgeOnSurface || state.Features.Kind(a) != PointKind::Interior)
   {
@@ -210,7 +219,7 @@ std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow)
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {
-    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.Quality(mesh.Tet(t)) >= qualityBelow)
+    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.TetQuality(t) >= qualityBelow)
       continue;
     // Shortest edges first: removing their point changes the least.
     const Index* v = mesh.Tet(t);

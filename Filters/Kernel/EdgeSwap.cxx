@@ -107,7 +107,7 @@ bool PlanShellSwap(RemeshState& state, RingTriangulation& solver, Index a, Index
   {
     if (mesh.tetRefs[s] != ref)
       return false;
-    oldWorst = std::min(oldWorst, state.Quality(mesh.Tet(s)));
+    oldWorst = std::min(oldWorst, state.TetQuality(s));
   }
   // Orient the ring so that (a, b, ring[i], ring[i+1]) are positive.
   if (!state.Positive(a, b, ring[0], ring[1]))
@@ -251,7 +251,7 @@ bool SwapFace(RemeshState& state, Index t, int f)
   if (mesh.tetRefs[t] != mesh.tetRefs[u] || state.TriangleOn(x, y, z) != InvalidIndex)
     return false;
   const Index p = v[f], q = mesh.Tet(u)[code % 4];
-  const double oldWorst = std::min(state.Quality(v), state.Quality(mesh.Tet(u)));
+  const double oldWorst = std::min(state.TetQuality(t), state.TetQuality(u));
   // (x, y, z) faces out of t towards q: the new tets turn around pq.
   const std::array<Index, 4> w[3] = { { x, y, p, q }, { y, z, p, q }, { z, x, p, q } };
   double newWorst = 2.0;
@@ -283,7 +283,7 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {
-    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.Quality(mesh.Tet(t)) >= qualityBelow)
+    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.TetQuality(t) >= qualityBelow)
       continue;
     bool done = false;
     for (int e = 0; e < 6 && !done; ++e)

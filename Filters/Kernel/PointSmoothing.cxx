@@ -45,7 +45,7 @@ bool Smooth(RemeshState& state, Index p)
     return false;
   double oldWorst = 2.0;
   for (const Index t : ball)
-    oldWorst = std::min(oldWorst, state.Quality(mesh.Tet(t)));
+    oldWorst = std::min(oldWorst, state.TetQuality(t));
   // Neighbours, and the feature direction for surface and ridge points.
   const std::uint32_t seen = state.NextPointStamp();
   std::vector<Index>& neighbours = state.PointsA;
@@ -138,6 +138,8 @@ bool Smooth(RemeshState& state, Index p)
     if (valid && newWorst > oldWorst)
     {
       state.BackgroundHint[p] = hint;
+      for (const Index t : ball)
+        state.TetChanged(t);
       state.Touch(p);
       for (const Index y : neighbours)
         state.Touch(y);

@@ -96,6 +96,45 @@ double RemeshState::QualityCubed(Index a, Index b, Index c, Index d) const
   return MeanRatioQualityCubed(k.p, k.m, k.det);
 }
 
+namespace
+{
+double& CacheSlot(std::vector<double>& cache, Index t)
+{
+  const std::size_t i = static_cast<std::size_t>(t);
+  if (i >= cache.size())
+    cache.resize(i + i / 2 + 64, RemeshState::UnknownQuality);
+  return cache[i];
+}
+} // namespace
+
+double RemeshState::TetQuality(Index t) const
+{
+  double& q = CacheSlot(this->TetQualities, t);
+  if (q == UnknownQuality)
+    q = this->Quality(this->Mesh.Tet(t));
+  return q;
+}
+
+double RemeshState::TetQualityCubed(Index t) const
+{
+  double& q = CacheSlot(this->TetQualitiesCubed, t);
+  if (q == UnknownQuality)
+  {
+    const Index* v = this->Mesh.Tet(t);
+    q = this->QualityCubed(v[0], v[1], v[2], v[3]);
+  }
+  return q;
+}
+
+void RemeshState::TetChanged(Index t)
+{
+  const std::size_t i = static_cast<std::size_t>(t);
+  if (i < this->TetQualities.size())
+    this->TetQualities[i] = UnknownQuality;
+  if (i < this->TetQualitiesCubed.size())
+    this->TetQualitiesCubed[i] = UnknownQuality;
+}
+
 bool RemeshState::Positive(Index a, Index b, Index c, Index d) const
 {
   return Orient3d(this->Mesh.PointPtr(a), this->Mesh.PointPtr(b), this->Mesh.PointPtr(c),
@@ -260,6 +299,7 @@ void RemeshState::NoteNewTets(const std::vector<Index>& tets)
 {
   for (const Index t : tets)
   {
+    this->TetChanged(t);
     const Index* v = this->Mesh.Tet(t);
     for (int k = 0; k < 4; ++k)
     {

@@ -56,6 +56,8 @@ public:
   int Pass = 1;
   RemeshPassCounts Counts;
   mutable std::vector<double> MetricDets; // per point, -1 until computed (SPD: > 0)
+  mutable std::vector<double> TetQualities, TetQualitiesCubed; // per tet, Unknown until computed
+  static constexpr double UnknownQuality = -9.0; // qualities lie in [-1, 1]
 
   // ---- queries ----
   double Length(Index a, Index b) const;
@@ -67,6 +69,13 @@ public:
   }
   /// Quality cubed (MeanRatioQualityCubed), for comparisons in hot loops.
   double QualityCubed(Index a, Index b, Index c, Index d) const;
+  /// Quality (and its cube) of the live tet t, computed once per tet: every
+  /// operator asks for the qualities of the tets it might replace, most of
+  /// them again and again over the passes. TetChanged(t) must follow a move
+  /// of a vertex of t; new tets (NoteNewTets) start unknown.
+  double TetQuality(Index t) const;
+  double TetQualityCubed(Index t) const;
+  void TetChanged(Index t);
   bool Positive(Index a, Index b, Index c, Index d) const;
   /// Determinant of the metric of p, computed once (quality needs the four
   /// corners' at every evaluation). MetricChanged(p) must follow every write
