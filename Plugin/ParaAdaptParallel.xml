@@ -65,6 +65,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Read the pieces back as the filter's output. Turn off for meshes too large to hold: the .pvtu is the result.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SingleFile" command="SetSingleFile" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also gather the pieces into one .vtu beside the .pvtu (same stem), points merged by global id. Rank 0 then holds the whole mesh: for outputs that fit one node. An existing .vtu of that name needs Overwrite.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Hmin" command="SetHmin" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Smallest size asked of the metric (0 = no bound), as Mmg's -hmin.</Documentation>

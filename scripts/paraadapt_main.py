@@ -57,6 +57,8 @@ def main():
     p.add_argument("--hmin", type=float, default=0.0)
     p.add_argument("--hmax", type=float, default=0.0)
     p.add_argument("--gradation", type=float, default=0.0, help="as Mmg's -hgrad (0 = none)")
+    p.add_argument("--single-file", action="store_true",
+                   help="also gather the pieces into one .vtu of the output's stem (rank 0 holds the whole mesh)")
     p.add_argument("--no-report", action="store_true", help="skip reading the output back for its report")
     args = p.parse_args()
 
@@ -92,7 +94,8 @@ def main():
                           Overwrite=int(args.overwrite), ThreadsPerRank=args.threads,
                           MinimumTetsPerPart=args.min_tets_per_part, MaximumNumberOfLevels=args.levels,
                           CavityCorrection=int(not args.no_cavity_correction), Hmin=args.hmin,
-                          Hmax=args.hmax, Gradation=args.gradation, OutputMesh=0, Verbosity=1)
+                          Hmax=args.hmax, Gradation=args.gradation, OutputMesh=0,
+                          SingleFile=int(args.single_file), Verbosity=1)
     adapt.UpdatePipeline()
     rows = print_levels(adapt) if rank == 0 else 1
     if not os.path.exists(args.output) or rows == 0:

@@ -193,6 +193,46 @@ std::string XmlTypeOf(vtkDataArray* a)
   }
 }
 
+/// The pieces `paths` as one mesh in `path`, points merged by global id (so
+/// exactly, never by coordinates), written beside it then renamed. The whole
+/// mesh is in memory here, twice at the merge.
+bool WriteGathered(
+  const std::vector<std::string>& paths, const std::string& path, std::string& error)
+{
+  std::vector<TetMesh> pieces(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i)
+  {
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(paths[i].c_str());
+    reader->Update();
+    vtkUnstructuredGrid* grid = reader->GetOutput();
+    vtkParaAdaptMeshConverter::Options convert;
+    convert.deriveBoundaryTriangles = false;
+    if (reader->GetErrorCode() != 0 || !grid || !grid->GetPointData()->GetGlobalIds() ||
+      !vtkParaAdaptMeshConverter::ToTetMesh(grid,
+        grid->GetPointData()->GetArray(vtkParaAdaptMeshConverter::MetricArrayName()), convert,
+        pieces[i], error))
+    {
+      error = "cannot gather " + paths[i] + (error.empty() ? std::string() : ": " + error);
+      return false;
+    }
+  }
+  TetMesh whole = paraadapt::MergeByGlobalId(pieces);
+  const std::string temporary = path + ".part";
+  if (!WritePiece(whole, temporary, error))
+  {
+    std::remove(temporary.c_str());
+    return false;
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    error = "cannot rename " + temporary + " to " + path;
+    std::remove(temporary.c_str());
+    return false;
+  }
+  return true;
+}
+
 /// The .pvtu naming `pieces` (paths relative to it), with the arrays of a
 /// piece as written by WritePiece; written beside it then renamed, so that a
 /// reader never sees half of it.
@@ -302,6 +342,7 @@ int vtkParallelAdaptFilter::RequestData(
   // once all are on disk: a failed run leaves the user's previous output whole.
   const std::string pieceDir = prefix + stem;
   const std::string scratchDir = pieceDir + ".partial";
+  const std::string singleFile = prefix + stem + ".vtu"; // with SingleFile
   auto isOurPiece = [&](const std::string& name)
   {
     return name.rfind(stem + "_", 0) == 0 &&
@@ -326,6 +367,8 @@ int vtkParallelAdaptFilter::RequestData(
     const bool dirExists = vtksys::SystemTools::FileExists(pieceDir);
     if ((exists || dirExists) && !this->Overwrite)
       error = (exists ? pvtu : pieceDir) + " exists: turn Overwrite on to replace it";
+    else if (this->SingleFile && vtksys::SystemTools::FileExists(singleFile) && !this->Overwrite)
+      error = singleFile + " exists: turn Overwrite on to replace it";
   }
   if (AnyRank(!error.empty(), c))
   {
@@ -683,6 +726,13 @@ int vtkParallelAdaptFilter::RequestData(
         error = "piece " + scratchDir + "/" + name + " is missing";
         break;
       }
+    // The single file first, from the scratch pieces: if it fails, the
+    // previous output is still whole.
+    std::vector<std::string> scratchPaths;
+    for (const std::string& name : all)
+      scratchPaths.push_back(scratchDir + "/" + name);
+    if (error.empty() && this->SingleFile)
+      WriteGathered(scratchPaths, singleFile, error);
     // Every piece is there: they replace the previous output's, then the .pvtu.
     if (error.empty() && !vtksys::SystemTools::MakeDirectory(pieceDir))
       error = "cannot create " + pieceDir;
@@ -775,5 +825,6 @@ void vtkParallelAdaptFilter::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "MaximumNumberOfLevels: " << this->MaximumNumberOfLevels << "\n"
      << indent << "CavityCorrection: " << this->CavityCorrection << "\n"
      << indent << "OutputMesh: " << this->OutputMesh << "\n"
+     << indent << "SingleFile: " << this->SingleFile << "\n"
      << indent << "Verbosity: " << this->Verbosity << "\n";
 }

@@ -22,7 +22,8 @@
  * the pieces share points by the `GlobalIds` point array (and bit-identical
  * coordinates), so their union is one conforming mesh. An existing .pvtu or
  * piece directory is an error unless Overwrite is on; on any failure no .pvtu
- * is written and the pieces of the run are removed.
+ * is written and the pieces of the run are removed. SingleFile also writes
+ * `<stem>.vtu`, the pieces gathered on rank 0 into one mesh.
  *
  * Output port 0: the adapted mesh, read back from this rank's pieces when
  * OutputMesh is on (off for meshes too large to hold), else an empty grid;
@@ -97,6 +98,15 @@ public:
   ///@}
 
   ///@{
+  /// Also gather the pieces into one .vtu beside the .pvtu (same stem), its
+  /// points merged by global id. Rank 0 then holds the whole mesh (twice, at
+  /// the merge): for outputs that fit one node. Off.
+  vtkSetMacro(SingleFile, bool);
+  vtkGetMacro(SingleFile, bool);
+  vtkBooleanMacro(SingleFile, bool);
+  ///@}
+
+  ///@{
   /// The remesher's options (see vtkCavityRemeshFilter).
   vtkSetClampMacro(Hmin, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Hmin, double);
@@ -143,6 +153,7 @@ private:
   int MaximumNumberOfLevels = 8;
   bool CavityCorrection = true;
   bool OutputMesh = true;
+  bool SingleFile = false;
   double Hmin = 0.0;
   double Hmax = 0.0;
   double Gradation = 0.0;

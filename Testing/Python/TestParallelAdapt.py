@@ -13,6 +13,8 @@ to a .pvtu, then checked from the files alone.
 - with 2 ranks, the input held by rank 0 alone gives the same levels;
 - the digest of the per-level figures, written by the first run and compared
   by the second (1 rank x 2 threads against 2 ranks x 1 thread: the same);
+- SingleFile: the one .vtu holds the tets of the pieces, each point once,
+  and does not replace a user's .vtu of that name without Overwrite;
 - an existing output is not replaced without Overwrite, a failed run leaves
   it whole even with Overwrite, and an unwritable output is an error that
   writes nothing.
@@ -39,7 +41,7 @@ pvtu = os.path.join(out_dir, "adapted.pvtu")
 mesh = pa.distribute(OpenDataFile(mesh_file))
 metric = AnalyticMetric(Input=mesh, MetricName=metric_name, Complexity=complexity)
 adapt = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=pvtu, Overwrite=1,
-                      ThreadsPerRank=threads, MinimumTetsPerPart=2000, Verbosity=1)
+                      ThreadsPerRank=threads, MinimumTetsPerPart=2000, SingleFile=1, Verbosity=1)
 adapt.UpdatePipeline()
 failures = []
 
@@ -123,6 +125,26 @@ if rank == 0:
     if rows and len(tets) != col["inserted_tets"][-1]:
         failures.append("the pieces hold %d tets, the table says %d" % (len(tets), col["inserted_tets"][-1]))
 
+    # SingleFile: adapted.vtu is the union of the pieces, each shared point once.
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(os.path.join(out_dir, "adapted.vtu"))
+    reader.Update()
+    single = reader.GetOutput()
+    if single.GetNumberOfCells() == 0:
+        failures.append("SingleFile wrote no adapted.vtu")
+    else:
+        ids = vtk_to_numpy(single.GetPointData().GetArray("GlobalPointIds")).astype(np.int64)
+        conn = vtk_to_numpy(single.GetCells().GetConnectivityArray()).astype(np.int64)
+        sizes = np.diff(vtk_to_numpy(single.GetCells().GetOffsetsArray()).astype(np.int64))
+        one = ids[conn[np.repeat(sizes == 4, sizes)].reshape(-1, 4)]
+        if len(np.unique(ids)) != len(ids) or len(ids) != len(coords):
+            failures.append("adapted.vtu has %d points (%d ids), the pieces %d distinct"
+                            % (len(ids), len(np.unique(ids)), len(coords)))
+        if not np.array_equal(np.unique(np.sort(one, axis=1), axis=0),
+                              np.unique(np.sort(tets, axis=1), axis=0)) or len(one) != len(tets):
+            failures.append("adapted.vtu does not hold the tets of the pieces")
+        print("single file: %d points, %d tets" % (len(ids), len(one)))
+
 # ---- what ParaView reads back ----
 merged = CleantoGrid(Input=OpenDataFile(pvtu))
 final = AnalyticMetric(Input=merged, MetricName=metric_name, Complexity=complexity)
@@ -185,6 +207,16 @@ failing.UpdatePipeline()
 if rank == 0 and (open(pvtu).read() != before or sorted(os.listdir(os.path.join(out_dir, "adapted"))) != listing
                   or os.path.exists(os.path.join(out_dir, "adapted.partial"))):
     failures.append("a failed run with Overwrite changed the previous output")
+# SingleFile does not replace a user's .vtu of the same stem without Overwrite.
+mine = os.path.join(out_dir, "mine.vtu")
+if rank == 0:
+    with open(mine, "w") as f:
+        f.write("the user's file")
+kept = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=os.path.join(out_dir, "mine.pvtu"),
+                     Overwrite=0, SingleFile=1, MinimumTetsPerPart=2000)
+kept.UpdatePipeline()
+if rank == 0 and (open(mine).read() != "the user's file" or os.path.exists(os.path.join(out_dir, "mine.pvtu"))):
+    failures.append("SingleFile replaced an existing .vtu without Overwrite")
 bad = "/proc/paraadapt-no-such-dir/adapted.pvtu"
 refused = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=bad, Overwrite=1)
 refused.UpdatePipeline()
