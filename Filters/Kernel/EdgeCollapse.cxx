@@ -269,13 +269,19 @@ std::int64_t CollapseShortEdges(RemeshState& state)
     if (edge < 0)
       continue;
     const Index a = v[TetEdges[edge][0]], b = v[TetEdges[edge][1]];
-    if (Collapse(state, a, b) || Collapse(state, b, a))
+    // The answer depends on the balls of a and b only.
+    if (state.KnownRefused(state.CollapseRefused, a, b))
+      ++state.Counts.refused;
+    else if (Collapse(state, a, b) || Collapse(state, b, a))
     {
       ++state.Counts.collapses;
       ++applied;
     }
     else
+    {
+      state.NoteRefused(state.CollapseRefused, a, b);
       ++state.Counts.refused;
+    }
   }
   return applied;
 }

@@ -6,6 +6,7 @@
 #include "Metric.h"
 #include "RemeshState.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -178,15 +179,17 @@ bool BisectShell(RemeshState& state, Index a, Index b, Index t, const Point3& p,
 }
 
 /// Splits the edge ab of tet t at its metric midpoint: by the Delaunay
-/// cavity in the volume, by the shell on the surface.
-bool SplitEdge(RemeshState& state, Index a, Index b, Index t)
+/// cavity in the volume, by the shell on the surface. `tooClose` tells a
+/// refusal that depends on the shell of ab alone.
+bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
 {
   TetMesh& mesh = state.Mesh;
   const Point3 p = MetricMidpoint(state, a, b);
   Index hint = state.BackgroundHint[a];
   const SymTensor m = state.Background.Evaluate(p.data(), hint);
   Index q = InvalidIndex;
-  if (TooClose(state, a, b, t, p, m))
+  tooClose = TooClose(state, a, b, t, p, m);
+  if (tooClose)
     return false;
   CavityState result = state.Options.delaunayInsertion
     ? state.Cavity.BuildEdgeCavity(mesh, p.data(), m, a, b, t)
@@ -251,7 +254,13 @@ std::int64_t SplitLongEdges(RemeshState& state)
     {
       a = v[TetEdges[candidates[i].second][0]];
       b = v[TetEdges[candidates[i].second][1]];
-      done = SplitEdge(state, a, b, t);
+      // "Too close" sees the shell of ab only: not asked again until it changes.
+      if (state.KnownRefused(state.SplitRefused, a, b))
+        continue;
+      bool tooClose = false;
+      done = SplitEdge(state, a, b, t, tooClose);
+      if (tooClose)
+        state.NoteRefused(state.SplitRefused, a, b);
     }
     if (!done)
     {

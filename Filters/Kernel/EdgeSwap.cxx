@@ -280,6 +280,7 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
   TetMesh& mesh = state.Mesh;
   std::int64_t applied = 0;
   RingTriangulation solver;
+
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {
@@ -289,7 +290,15 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
     for (int e = 0; e < 6 && !done; ++e)
     {
       const Index* v = mesh.Tet(t);
-      done = SwapEdge(state, solver, v[TetEdges[e][0]], v[TetEdges[e][1]], t);
+      const Index a = v[TetEdges[e][0]], b = v[TetEdges[e][1]];
+      // An interior edge is shared by several bad tets: asked once until its
+      // shell changes.
+      if (!state.KnownRefused(state.SwapRefused, a, b))
+      {
+        done = SwapEdge(state, solver, a, b, t);
+        if (!done)
+          state.NoteRefused(state.SwapRefused, a, b);
+      }
       if (!done && state.Options.swapSurface)
       {
         v = mesh.Tet(t);

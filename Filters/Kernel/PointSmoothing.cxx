@@ -43,9 +43,10 @@ bool Smooth(RemeshState& state, Index p)
   std::vector<Index>& ball = state.TetsA;
   if (!state.Ball(p, ball, 512))
     return false;
-  double oldWorst = 2.0;
+  // Qualities are compared cubed (the cube keeps their order).
+  double oldWorst = 8.0;
   for (const Index t : ball)
-    oldWorst = std::min(oldWorst, state.TetQuality(t));
+    oldWorst = std::min(oldWorst, state.TetQualityCubed(t));
   // Neighbours, and the feature direction for surface and ridge points.
   const std::uint32_t seen = state.NextPointStamp();
   std::vector<Index>& neighbours = state.PointsA;
@@ -122,24 +123,26 @@ bool Smooth(RemeshState& state, Index p)
     std::copy(moved.begin(), moved.end(), mesh.coords.begin() + 3 * std::size_t(p));
     std::copy(m.begin(), m.end(), mesh.metric.begin() + 6 * std::size_t(p));
     state.MetricChanged(p);
-    double newWorst = 2.0;
-    bool valid = true;
+    // Every tet must beat the old worst (the first that does not ends the
+    // test), then be positive by the exact predicate.
+    bool better = true;
     for (const Index t : ball)
     {
       const Index* v = mesh.Tet(t);
-      if (Orient3d(mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]),
-            mesh.PointPtr(v[3])) <= 0)
+      if (!(state.QualityCubed(v[0], v[1], v[2], v[3]) > oldWorst) ||
+        Orient3d(mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]),
+          mesh.PointPtr(v[3])) <= 0)
       {
-        valid = false;
+        better = false;
         break;
       }
-      newWorst = std::min(newWorst, state.Quality(v));
     }
-    if (valid && newWorst > oldWorst)
+    if (better)
     {
       state.BackgroundHint[p] = hint;
       for (const Index t : ball)
         state.TetChanged(t);
+      state.NoteMoved(p, neighbours);
       state.Touch(p);
       for (const Index y : neighbours)
         state.Touch(y);

@@ -295,14 +295,52 @@ void RemeshState::NotePoint(Index p, PointKind kind, Index hint)
   this->TouchedPass[p] = this->Pass;
 }
 
+namespace
+{
+std::uint64_t EdgeKey(Index a, Index b)
+{
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+    static_cast<std::uint32_t>(std::max(a, b));
+}
+} // namespace
+
+bool RemeshState::KnownRefused(const RefusedEdges& edges, Index a, Index b) const
+{
+  const auto known = edges.find(EdgeKey(a, b));
+  if (known == edges.end())
+    return false;
+  const auto changed = [this](Index p)
+  { return static_cast<std::size_t>(p) < this->PointChange.size() ? this->PointChange[p] : 0; };
+  return known->second >= std::max(changed(a), changed(b));
+}
+
+void RemeshState::NoteRefused(RefusedEdges& edges, Index a, Index b)
+{
+  edges[EdgeKey(a, b)] = this->ChangeCount;
+}
+
+void RemeshState::NoteMoved(Index p, const std::vector<Index>& neighbours)
+{
+  ++this->ChangeCount;
+  if (this->PointChange.size() < this->PointTet.size())
+    this->PointChange.resize(this->PointTet.size(), 0);
+  this->PointChange[p] = this->ChangeCount;
+  for (const Index y : neighbours)
+    this->PointChange[y] = this->ChangeCount;
+}
+
 void RemeshState::NoteNewTets(const std::vector<Index>& tets)
 {
+  ++this->ChangeCount;
+  if (this->PointChange.size() < this->PointTet.size())
+    this->PointChange.resize(this->PointTet.size(), 0);
   for (const Index t : tets)
   {
     this->TetChanged(t);
     const Index* v = this->Mesh.Tet(t);
     for (int k = 0; k < 4; ++k)
     {
+      this->PointChange[v[k]] = this->ChangeCount;
       this->PointTet[v[k]] = t;
       this->TouchedPass[v[k]] = this->Pass;
     }

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace paraadapt
@@ -53,6 +54,21 @@ public:
   std::vector<Index> PointTet;       // a live tet holding each point
   std::vector<Index> BackgroundHint; // a background tet near each point
   std::vector<int> TouchedPass;      // last pass that changed each point's ball
+  /// Local changes so far (NoteNewTets calls), and per point the number of the
+  /// last one that made a tet holding it: an edge whose two ends have not been
+  /// in a new tet since it was looked at has the same shell.
+  std::int64_t ChangeCount = 0;
+  std::vector<std::int64_t> PointChange;
+  /// Edges an operator refused, with the change count then, for the tests that
+  /// see only the balls of the edge's ends (the shell, the ring, their points
+  /// and metrics): the answer stays the same while neither end is in a new
+  /// tet nor next to a moved point, so the operator does not ask again.
+  using RefusedEdges = std::unordered_map<std::uint64_t, std::int64_t>;
+  RefusedEdges SplitRefused, CollapseRefused, SwapRefused;
+  bool KnownRefused(const RefusedEdges& edges, Index a, Index b) const;
+  void NoteRefused(RefusedEdges& edges, Index a, Index b);
+  /// After a point moved: it and its neighbours count as changed.
+  void NoteMoved(Index p, const std::vector<Index>& neighbours);
   int Pass = 1;
   RemeshPassCounts Counts;
   mutable std::vector<double> MetricDets; // per point, -1 until computed (SPD: > 0)
