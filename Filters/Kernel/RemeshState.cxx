@@ -295,28 +295,31 @@ void RemeshState::NotePoint(Index p, PointKind kind, Index hint)
   this->TouchedPass[p] = this->Pass;
 }
 
-namespace
-{
-std::uint64_t EdgeKey(Index a, Index b)
-{
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
-    static_cast<std::uint32_t>(std::max(a, b));
-}
-} // namespace
-
 bool RemeshState::KnownRefused(const RefusedEdges& edges, Index a, Index b) const
 {
-  const auto known = edges.find(EdgeKey(a, b));
-  if (known == edges.end())
+  const std::int64_t refused = edges.Find(a, b, -1);
+  if (refused < 0)
     return false;
   const auto changed = [this](Index p)
   { return static_cast<std::size_t>(p) < this->PointChange.size() ? this->PointChange[p] : 0; };
-  return known->second >= std::max(changed(a), changed(b));
+  return refused >= std::max(changed(a), changed(b));
 }
 
 void RemeshState::NoteRefused(RefusedEdges& edges, Index a, Index b)
 {
-  edges[EdgeKey(a, b)] = this->ChangeCount;
+  edges.Set(a, b, this->ChangeCount);
+}
+
+void RemeshState::PruneRefused()
+{
+  if (this->PointChange.size() < this->PointTet.size())
+    this->PointChange.resize(this->PointTet.size(), 0);
+  for (RefusedEdges* edges : { &this->SplitRefused, &this->CollapseRefused, &this->SwapRefused })
+    edges->Prune([this](Index a, Index b, std::int64_t refused)
+      {
+        return refused >= std::max(this->PointChange[a], this->PointChange[b]) &&
+          this->Features.Kind(a) != PointKind::Removed && this->Features.Kind(b) != PointKind::Removed;
+      });
 }
 
 void RemeshState::NoteMoved(Index p, const std::vector<Index>& neighbours)

@@ -7,13 +7,13 @@
 
 #include "BackgroundMetric.h"
 #include "Cavity.h"
+#include "EdgeMemo.h"
 #include "Remesher.h"
 #include "SurfaceFeatures.h"
 #include "TetMesh.h"
 
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace paraadapt
@@ -63,10 +63,12 @@ public:
   /// see only the balls of the edge's ends (the shell, the ring, their points
   /// and metrics): the answer stays the same while neither end is in a new
   /// tet nor next to a moved point, so the operator does not ask again.
-  using RefusedEdges = std::unordered_map<std::uint64_t, std::int64_t>;
+  using RefusedEdges = EdgeMemo;
   RefusedEdges SplitRefused, CollapseRefused, SwapRefused;
   bool KnownRefused(const RefusedEdges& edges, Index a, Index b) const;
   void NoteRefused(RefusedEdges& edges, Index a, Index b);
+  /// Drops the refusals whose edge has changed since (at each pass).
+  void PruneRefused();
   /// After a point moved: it and its neighbours count as changed.
   void NoteMoved(Index p, const std::vector<Index>& neighbours);
   int Pass = 1;

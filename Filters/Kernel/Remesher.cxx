@@ -167,6 +167,7 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
   {
     const Clock::time_point passStart = Clock::now();
     state.Pass = pass;
+    state.PruneRefused();
     state.Counts = RemeshPassCounts();
     state.Counts.pass = pass;
     for (int sweep = 0; options.insert && sweep < options.splitSweeps; ++sweep)
