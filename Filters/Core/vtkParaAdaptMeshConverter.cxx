@@ -4,6 +4,7 @@
 #include "Predicates.h"
 #include "TetMesh.h"
 
+#include <vtkAOSDataArrayTemplate.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
@@ -52,9 +53,15 @@ bool ReadPoints(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error)
   if (vtkDataArray* ids = input->GetPointData()->GetGlobalIds())
   {
     mesh.pointGlobalIds.resize(static_cast<size_t>(n));
+    // 64-bit integer ids are read as integers: through a double, the ids of
+    // late levels (above 2^53) would collide.
+    auto* ll = vtkAOSDataArrayTemplate<long long>::SafeDownCast(ids);
+    auto* l = vtkAOSDataArrayTemplate<long>::SafeDownCast(ids);
     for (vtkIdType p = 0; p < n; ++p)
     {
-      mesh.pointGlobalIds[p] = static_cast<paraadapt::GlobalId>(ids->GetComponent(p, 0));
+      mesh.pointGlobalIds[p] = ll ? static_cast<paraadapt::GlobalId>(ll->GetValue(p))
+        : l                       ? static_cast<paraadapt::GlobalId>(l->GetValue(p))
+                                  : static_cast<paraadapt::GlobalId>(ids->GetComponent(p, 0));
     }
   }
   return true;

@@ -1,5 +1,6 @@
 # GoogleTest of the VTK filters (serial); MPI behaviour is tested by the pvbatch tests.
-add_executable(TestParaAdaptFilters TestFilterBadInput.cxx TestFilterConformity.cxx FilterTestUtilities.cxx
+add_executable(TestParaAdaptFilters TestFilterBadInput.cxx TestFilterConformity.cxx TestFilterConverter.cxx
+  FilterTestUtilities.cxx
   TestFilterPartitionBadInput.cxx TestFilterRemesh.cxx)
 target_link_libraries(TestParaAdaptFilters PRIVATE
   ParaAdapt::FiltersCore ParaAdaptKernel GTest::gtest_main
