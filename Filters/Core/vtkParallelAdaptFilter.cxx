@@ -193,6 +193,19 @@ std::string XmlTypeOf(vtkDataArray* a)
   }
 }
 
+/// Moves a finished temporary file onto `path` (a reader never sees half of
+/// it); on failure the temporary goes.
+bool RenameOver(const std::string& temporary, const std::string& path, std::string& error)
+{
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    error = "cannot rename " + temporary + " to " + path;
+    std::remove(temporary.c_str());
+    return false;
+  }
+  return true;
+}
+
 /// The pieces `paths` as one mesh in `path`, points merged by global id (so
 /// exactly, never by coordinates), written beside it then renamed. The whole
 /// mesh is in memory here, twice at the merge.
@@ -224,13 +237,7 @@ bool WriteGathered(
     std::remove(temporary.c_str());
     return false;
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    error = "cannot rename " + temporary + " to " + path;
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
+  return RenameOver(temporary, path, error);
 }
 
 /// The .pvtu naming `pieces` (paths relative to it), with the arrays of a
@@ -282,13 +289,7 @@ bool WriteSummary(
       return false;
     }
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    error = "cannot rename " + temporary + " to " + path;
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
+  return RenameOver(temporary, path, error);
 }
 
 } // namespace
