@@ -86,11 +86,12 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
       if (state.PointMark[v[k]] == ofA)
         return false;
   }
-  // No new edge too long (it would be split again): not above the split
-  // length, or, in a mesh still far from unit, not above a's longest edge.
-  // Checked first: it is cheaper than the qualities and refuses most often.
+  // No new edge too long (it would be split again): not above
+  // collapseNewEdgeLength, or, in a mesh still far from unit, not above a's
+  // longest edge. Checked first: it is cheaper than the qualities and refuses
+  // most often.
   {
-    double longestAtA = state.Options.splitLength;
+    double longestAtA = state.Options.collapseNewEdgeLength;
     if (goal == CollapseGoal::BadTet)
       longestAtA *= 1.5; // a bad tet is worth a longer edge
     std::uint32_t seen = state.NextPointStamp();

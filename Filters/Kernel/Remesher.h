@@ -54,6 +54,12 @@ struct RemeshOptions
   /// collapseQuality).
   double collapseQuality = 0.4;
   double collapseQualityRatio = 0.5;
+  /// A short-edge collapse may make new edges up to this length (or up to the
+  /// longest edge of the point it removes): a few edges a little over the
+  /// split length cost less than the short ones left when every collapse
+  /// that makes one is refused (1.1 sqrt 2: cube-linear 97.0 -> 99.0 % unit
+  /// edges, fewer tets, a better worst quality; Documentation/Benchmarks.md).
+  double collapseNewEdgeLength = 1.5556349186104046;
   /// Tets below this quality are candidates for swaps.
   double swapQuality = 0.8;
   /// Tets below this quality after the swaps get a collapse of one of their

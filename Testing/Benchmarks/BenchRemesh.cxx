@@ -84,6 +84,8 @@ int main(int argc, char** argv)
         options.collapseQuality = value;
       else if (name == "collapseQualityRatio")
         options.collapseQualityRatio = value;
+      else if (name == "collapseNewEdgeLength")
+        options.collapseNewEdgeLength = value;
       else if (name == "swapQuality")
         options.swapQuality = value;
       else if (name == "badQuality")
