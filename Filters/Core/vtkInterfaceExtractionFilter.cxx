@@ -36,7 +36,6 @@ vtkCxxSetObjectMacro(vtkInterfaceExtractionFilter, Controller, vtkMultiProcessCo
 
 namespace
 {
-
 /// Points of several parts, also when the parts meet on another rank: piece
 /// boundary points tell the owner of their id the part they see here.
 void MarkSharedAcrossRanks(const TetMesh& mesh, const std::vector<int>& firstPart,

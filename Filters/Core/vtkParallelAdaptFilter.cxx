@@ -729,11 +729,13 @@ int vtkParallelAdaptFilter::RequestData(
       }
     // The single file first, from the scratch pieces: if it fails, the
     // previous output is still whole.
-    std::vector<std::string> scratchPaths;
-    for (const std::string& name : all)
-      scratchPaths.push_back(scratchDir + "/" + name);
     if (error.empty() && this->SingleFile)
+    {
+      std::vector<std::string> scratchPaths;
+      for (const std::string& name : all)
+        scratchPaths.push_back(scratchDir + "/" + name);
       WriteGathered(scratchPaths, singleFile, error);
+    }
     // Every piece is there: they replace the previous output's, then the .pvtu.
     if (error.empty() && !vtksys::SystemTools::MakeDirectory(pieceDir))
       error = "cannot create " + pieceDir;

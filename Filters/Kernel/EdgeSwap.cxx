@@ -280,7 +280,6 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
   TetMesh& mesh = state.Mesh;
   std::int64_t applied = 0;
   RingTriangulation solver;
-
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {

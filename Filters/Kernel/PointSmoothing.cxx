@@ -140,12 +140,7 @@ bool Smooth(RemeshState& state, Index p)
     if (better)
     {
       state.BackgroundHint[p] = hint;
-      for (const Index t : ball)
-        state.TetChanged(t);
-      state.NoteMoved(p, neighbours);
-      state.Touch(p);
-      for (const Index y : neighbours)
-        state.Touch(y);
+      state.NoteMoved(p, ball, neighbours);
       return true;
     }
   }

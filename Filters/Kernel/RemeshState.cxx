@@ -288,6 +288,7 @@ void RemeshState::NotePoint(Index p, PointKind kind, Index hint)
     this->PointTet.resize(grown, InvalidIndex);
     this->BackgroundHint.resize(grown, 0);
     this->TouchedPass.resize(grown, 0);
+    this->PointChange.resize(grown, 0);
   }
   this->Features.SetKind(p, kind);
   this->MetricChanged(p);
@@ -298,11 +299,7 @@ void RemeshState::NotePoint(Index p, PointKind kind, Index hint)
 bool RemeshState::KnownRefused(const RefusedEdges& edges, Index a, Index b) const
 {
   const std::int64_t refused = edges.Find(a, b, -1);
-  if (refused < 0)
-    return false;
-  const auto changed = [this](Index p)
-  { return static_cast<std::size_t>(p) < this->PointChange.size() ? this->PointChange[p] : 0; };
-  return refused >= std::max(changed(a), changed(b));
+  return refused >= 0 && refused >= std::max(this->PointChange[a], this->PointChange[b]);
 }
 
 void RemeshState::NoteRefused(RefusedEdges& edges, Index a, Index b)
@@ -312,8 +309,6 @@ void RemeshState::NoteRefused(RefusedEdges& edges, Index a, Index b)
 
 void RemeshState::PruneRefused()
 {
-  if (this->PointChange.size() < this->PointTet.size())
-    this->PointChange.resize(this->PointTet.size(), 0);
   for (RefusedEdges* edges : { &this->SplitRefused, &this->CollapseRefused, &this->SwapRefused })
     edges->Prune([this](Index a, Index b, std::int64_t refused)
       {
@@ -322,21 +317,24 @@ void RemeshState::PruneRefused()
       });
 }
 
-void RemeshState::NoteMoved(Index p, const std::vector<Index>& neighbours)
+void RemeshState::NoteMoved(
+  Index p, const std::vector<Index>& ball, const std::vector<Index>& neighbours)
 {
   ++this->ChangeCount;
-  if (this->PointChange.size() < this->PointTet.size())
-    this->PointChange.resize(this->PointTet.size(), 0);
-  this->PointChange[p] = this->ChangeCount;
+  for (const Index t : ball)
+    this->TetChanged(t);
   for (const Index y : neighbours)
+  {
     this->PointChange[y] = this->ChangeCount;
+    this->Touch(y);
+  }
+  this->PointChange[p] = this->ChangeCount;
+  this->Touch(p);
 }
 
 void RemeshState::NoteNewTets(const std::vector<Index>& tets)
 {
   ++this->ChangeCount;
-  if (this->PointChange.size() < this->PointTet.size())
-    this->PointChange.resize(this->PointTet.size(), 0);
   for (const Index t : tets)
   {
     this->TetChanged(t);

@@ -69,8 +69,9 @@ public:
   void NoteRefused(RefusedEdges& edges, Index a, Index b);
   /// Drops the refusals whose edge has changed since (at each pass).
   void PruneRefused();
-  /// After a point moved: it and its neighbours count as changed.
-  void NoteMoved(Index p, const std::vector<Index>& neighbours);
+  /// After p moved (its ball and neighbours given): the ball's qualities are
+  /// unknown again, and p and its neighbours count as changed and touched.
+  void NoteMoved(Index p, const std::vector<Index>& ball, const std::vector<Index>& neighbours);
   int Pass = 1;
   RemeshPassCounts Counts;
   mutable std::vector<double> MetricDets; // per point, -1 until computed (SPD: > 0)

@@ -155,6 +155,7 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
   state.PointTet.assign(np, InvalidIndex);
   state.BackgroundHint.resize(np);
   state.TouchedPass.assign(np, 0);
+  state.PointChange.assign(np, 0);
   for (Index p = 0; p < np; ++p)
     state.BackgroundHint[p] = state.Background.TetOfInputPoint(p);
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
