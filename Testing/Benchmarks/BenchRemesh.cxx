@@ -102,8 +102,12 @@ int main(int argc, char** argv)
       start = end + 1;
     }
   }
-  std::printf("%4s %10s %10s %9s %9s %8s %8s %10s %8s\n", "adap", "tets in", "tets out",
-    "seconds", "tets/s", "unit %", "min q", "len range", "peak MB");
+  // The last two columns use the metric the remesher adapted to (the input's,
+  // interpolated at the new points) rather than the analytic one: they tell
+  // the remesher's own error from the input's interpolation of the metric.
+  std::printf("%4s %10s %10s %9s %9s %8s %8s %10s %8s %6s %9s %9s\n", "adap", "tets in",
+    "tets out", "seconds", "tets/s", "unit %", "min q", "len range", "peak MB", "", "own unit",
+    "own max");
   ConformityReport report;
   for (int i = 1; i <= adaptations; ++i)
   {
@@ -114,14 +118,16 @@ int main(int argc, char** argv)
       std::cerr << "remesh failed: " << result.error << "\n";
       return 1;
     }
+    const ConformityReport own = EvaluateConformity(mesh, nullptr, nullptr);
     SetAnalyticMetric(mesh, kind, scale);
     report = EvaluateConformity(mesh, nullptr, nullptr);
     char range[32];
     std::snprintf(range, sizeof(range), "%.2f-%.2f", report.lengthMin, report.lengthMax);
-    std::printf("%4d %10d %10d %9.3f %9.0f %8.2f %8.3f %10s %8.0f %s\n", i, result.inputTets,
-      result.outputTets, result.seconds, result.outputTets / result.seconds,
+    std::printf("%4d %10d %10d %9.3f %9.0f %8.2f %8.3f %10s %8.0f %6s %9.2f %9.2f\n", i,
+      result.inputTets, result.outputTets, result.seconds, result.outputTets / result.seconds,
       100.0 * report.lengthUnit / std::max<std::int64_t>(report.edges, 1), report.qualityMin,
-      range, PeakMegabytes(), report.IsValid() ? "valid" : "INVALID");
+      range, PeakMegabytes(), report.IsValid() ? "valid" : "INVALID",
+      100.0 * own.lengthUnit / std::max<std::int64_t>(own.edges, 1), own.lengthMax);
     std::fflush(stdout);
   }
   std::cout << report.Format();
