@@ -253,7 +253,8 @@ std::int64_t CollapseShortEdges(RemeshState& state)
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {
-    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t))
+    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) ||
+      state.TetLengthsKnown(t, RemeshState::NoShortEdge))
       continue;
     const Index* v = mesh.Tet(t);
     double shortest = limit;
@@ -268,7 +269,10 @@ std::int64_t CollapseShortEdges(RemeshState& state)
       }
     }
     if (edge < 0)
+    {
+      state.NoteTetLengths(t, RemeshState::NoShortEdge);
       continue;
+    }
     const Index a = v[TetEdges[edge][0]], b = v[TetEdges[edge][1]];
     // The answer depends on the balls of a and b only.
     if (state.KnownRefused(state.CollapseRefused, a, b))

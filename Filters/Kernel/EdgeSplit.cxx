@@ -228,22 +228,31 @@ std::int64_t SplitLongEdges(RemeshState& state)
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {
-    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t))
+    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) ||
+      state.TetLengthsKnown(t, RemeshState::NoLongEdge))
       continue;
     const Index* v = mesh.Tet(t);
     std::pair<double, int> candidates[6];
     int count = 0;
+    bool anyLocked = false;
     for (int e = 0; e < 6; ++e)
     {
       const Index a = v[TetEdges[e][0]], b = v[TetEdges[e][1]];
       if (state.PointMark[a] == locked || state.PointMark[b] == locked)
+      {
+        anyLocked = true;
         continue;
+      }
       const double l = state.Length(a, b);
       if (l > limit)
         candidates[count++] = { l, e };
     }
     if (count == 0)
+    {
+      if (!anyLocked)
+        state.NoteTetLengths(t, RemeshState::NoLongEdge);
       continue;
+    }
     // Longest first, ties by the later edge (at most 6: an insertion sort).
     for (int i = 1; i < count; ++i)
       for (int j = i; j > 0 && candidates[j] > candidates[j - 1]; --j)

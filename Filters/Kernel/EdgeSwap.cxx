@@ -283,7 +283,8 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {
-    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.TetQuality(t) >= qualityBelow)
+    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.TetQuality(t) >= qualityBelow ||
+      state.SwapKnownRefused(t))
       continue;
     bool done = false;
     for (int e = 0; e < 6 && !done; ++e)
@@ -311,6 +312,8 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
       ++state.Counts.swaps;
       ++applied;
     }
+    else
+      state.NoteSwapRefused(t);
   }
   return applied;
 }

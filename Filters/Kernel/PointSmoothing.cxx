@@ -157,13 +157,15 @@ std::int64_t SmoothPoints(RemeshState& state)
   const Index np = state.Mesh.NumberOfPoints();
   for (Index p = 0; p < np; ++p)
   {
-    if (!state.IsActive(p))
+    if (!state.IsActive(p) || state.SmoothKnownRefused(p))
       continue;
     if (Smooth(state, p))
     {
       ++state.Counts.moves;
       ++applied;
     }
+    else
+      state.NoteSmoothRefused(p);
   }
   return applied;
 }

@@ -133,6 +133,45 @@ void RemeshState::TetChanged(Index t)
     this->TetQualities[i] = UnknownQuality;
   if (i < this->TetQualitiesCubed.size())
     this->TetQualitiesCubed[i] = UnknownQuality;
+  if (i < this->TetLengthFlags.size())
+    this->TetLengthFlags[i] = 0;
+  if (i < this->SwapRefusedTets.size())
+    this->SwapRefusedTets[i] = -1;
+}
+
+void RemeshState::NoteTetLengths(Index t, LengthFlag flag)
+{
+  const std::size_t i = static_cast<std::size_t>(t);
+  if (i >= this->TetLengthFlags.size())
+    this->TetLengthFlags.resize(i + i / 2 + 64, 0);
+  this->TetLengthFlags[i] |= flag;
+}
+
+bool RemeshState::SwapKnownRefused(Index t) const
+{
+  const std::size_t i = static_cast<std::size_t>(t);
+  if (i >= this->SwapRefusedTets.size() || this->SwapRefusedTets[i] < 0)
+    return false;
+  const Index* v = this->Mesh.Tet(t);
+  const std::int64_t changed = std::max(std::max(this->PointChange[v[0]], this->PointChange[v[1]]),
+    std::max(this->PointChange[v[2]], this->PointChange[v[3]]));
+  return this->SwapRefusedTets[i] >= changed;
+}
+
+void RemeshState::NoteSwapRefused(Index t)
+{
+  const std::size_t i = static_cast<std::size_t>(t);
+  if (i >= this->SwapRefusedTets.size())
+    this->SwapRefusedTets.resize(i + i / 2 + 64, -1);
+  this->SwapRefusedTets[i] = this->ChangeCount;
+}
+
+void RemeshState::NoteSmoothRefused(Index p)
+{
+  const std::size_t i = static_cast<std::size_t>(p);
+  if (i >= this->SmoothRefused.size())
+    this->SmoothRefused.resize(i + i / 2 + 64, -1);
+  this->SmoothRefused[i] = this->ChangeCount;
 }
 
 bool RemeshState::Positive(Index a, Index b, Index c, Index d) const

@@ -77,6 +77,33 @@ public:
   mutable std::vector<double> MetricDets; // per point, -1 until computed (SPD: > 0)
   mutable std::vector<double> TetQualities, TetQualitiesCubed; // per tet, Unknown until computed
   static constexpr double UnknownQuality = -9.0; // qualities lie in [-1, 1]
+  /// Per tet, what is known of its edge lengths until it changes (TetChanged):
+  /// none above the split length, none below the collapse length. Most tets
+  /// of a nearly adapted mesh are both, and the sweeps skip them without
+  /// measuring their six edges again.
+  enum LengthFlag : std::uint8_t
+  {
+    NoLongEdge = 1,
+    NoShortEdge = 2
+  };
+  bool TetLengthsKnown(Index t, LengthFlag flag) const
+  {
+    return static_cast<std::size_t>(t) < this->TetLengthFlags.size() &&
+      (this->TetLengthFlags[t] & flag) != 0;
+  }
+  void NoteTetLengths(Index t, LengthFlag flag);
+  /// Per tet, the change count when every swap of it (its edges, its faces)
+  /// was refused; per point, the change count when its smoothing was refused.
+  /// Both tests see only the tet's (the point's) vertices and their balls, so
+  /// the answer holds while no vertex has changed since (PointChange).
+  bool SwapKnownRefused(Index t) const;
+  void NoteSwapRefused(Index t);
+  bool SmoothKnownRefused(Index p) const
+  {
+    return static_cast<std::size_t>(p) < this->SmoothRefused.size() &&
+      this->SmoothRefused[p] >= this->PointChange[p];
+  }
+  void NoteSmoothRefused(Index p);
 
   // ---- queries ----
   double Length(Index a, Index b) const;
@@ -146,6 +173,8 @@ public:
   void GrowPointMarks();
 
 private:
+  std::vector<std::uint8_t> TetLengthFlags;
+  std::vector<std::int64_t> SwapRefusedTets, SmoothRefused;
   std::vector<std::uint32_t> TetMark;
   std::uint32_t TetStamp = 0;
   std::uint32_t NextTetStamp();
