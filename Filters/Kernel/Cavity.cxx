@@ -233,6 +233,13 @@ bool CavityOperator::MetricFrame::Set(const SymTensor& m)
     std::isfinite(this->r02) && std::isfinite(this->r12) && std::isfinite(this->r22);
 }
 
+void CavityOperator::Reserve(std::size_t tets, std::size_t points)
+{
+  this->TetMark.reserve(tets);
+  this->TetReach.reserve(tets);
+  this->PointMark.reserve(points);
+}
+
 CavityState CavityOperator::Refuse(CavityState state)
 {
   ++this->Totals.refused;
@@ -254,8 +261,9 @@ CavityState CavityOperator::Begin(const TetMesh& mesh)
   const std::size_t capacity = static_cast<std::size_t>(mesh.TetCapacity());
   if (this->TetMark.size() < capacity)
   {
-    // Grow with slack so that a growing mesh does not resize at every step.
-    this->TetMark.resize(capacity + capacity / 2 + 64, 0);
+    // To the size needed only: the vector's capacity grows geometrically, and
+    // slack filled here would be resident memory for nothing.
+    this->TetMark.resize(capacity, 0);
     this->TetReach.resize(this->TetMark.size(), 0);
   }
   if (this->Stamp >= 0xFFFFFFF0u) // wrapped: old marks could alias, clear once
@@ -464,7 +472,7 @@ bool CavityOperator::ExposeSwallowedVertices(const TetMesh& mesh, bool& removed)
   // boundary face by taking one of its tets out, the latest added (the
   // farthest from P) first.
   if (this->PointMark.size() < static_cast<std::size_t>(mesh.NumberOfPoints()))
-    this->PointMark.resize(mesh.NumberOfPoints() + mesh.NumberOfPoints() / 2 + 64, 0);
+    this->PointMark.resize(mesh.NumberOfPoints(), 0);
   if (++this->PointStamp == 0)
   {
     std::fill(this->PointMark.begin(), this->PointMark.end(), 0u);

@@ -113,6 +113,8 @@ public:
 
   /// Indexes the mesh's surface triangles (done automatically when stale).
   void Attach(const TetMesh& mesh);
+  /// Room in the per-tet and per-point marks for a mesh grown this far.
+  void Reserve(std::size_t tets, std::size_t points);
 
   /// The Delaunay cavity of P (3 doubles) in the metric `metricAtP`, grown
   /// from `seedTet`, whose closure must contain P (LocateTet). Every tet whose

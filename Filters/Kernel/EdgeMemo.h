@@ -51,7 +51,8 @@ public:
   std::size_t Size() const { return this->Used; }
 
   /// Keeps the edges for which keep(a, b, value) holds, in a table sized for
-  /// them (stale entries would only take memory).
+  /// them (stale entries would only take memory). `keep` may take a and b by
+  /// reference and rename them (after the points are renumbered).
   template <typename Keep>
   void Prune(Keep keep)
   {
@@ -62,7 +63,7 @@ public:
     for (const Slot& s : old)
       if (s.key != Empty)
       {
-        const Index a = static_cast<Index>(s.key >> 32), b = static_cast<Index>(s.key & 0xffffffffu);
+        Index a = static_cast<Index>(s.key >> 32), b = static_cast<Index>(s.key & 0xffffffffu);
         if (keep(a, b, s.value))
           this->Set(a, b, s.value);
       }

@@ -50,11 +50,24 @@ bool TooClose(RemeshState& state, Index a, Index b, Index t, const Point3& p, co
       *state.Options.log << "split refused: shell over 64 tets\n";
     return true;
   }
+  // On a ridge (a surface), a vertex off it is held to a smaller distance:
+  // such a vertex hugging the feature would otherwise keep the feature's edge
+  // long for good, and the flat tets between them would stay.
+  const bool ridge = state.Features.IsRidgeEdge(a, b);
+  const bool surface = ridge ||
+    (state.Features.Kind(a) != PointKind::Interior && state.Features.Kind(b) != PointKind::Interior &&
+      state.EdgeOnTriangle(a, b, state.TetsA, nullptr));
   for (const Index c : state.RingA)
   {
     const double* x = mesh.PointPtr(c);
     const double d[3] = { x[0] - p[0], x[1] - p[1], x[2] - p[2] };
-    if (LengthAt(m, d) < state.Options.insertionDistance)
+    const PointKind kc = state.Features.Kind(c);
+    const bool offFeature = ridge
+      ? kc != PointKind::Ridge && kc != PointKind::Corner && kc != PointKind::Frozen
+      : surface && kc == PointKind::Interior;
+    const double least =
+      offFeature ? state.Options.featureInsertionDistance : state.Options.insertionDistance;
+    if (LengthAt(m, d) < least)
     {
       if (state.Options.verbosity >= 3 && state.Options.log)
         *state.Options.log << "split refused: too close\n";

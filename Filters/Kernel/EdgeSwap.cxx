@@ -291,14 +291,9 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
     {
       const Index* v = mesh.Tet(t);
       const Index a = v[TetEdges[e][0]], b = v[TetEdges[e][1]];
-      // An interior edge is shared by several bad tets: asked once until its
-      // shell changes.
-      if (!state.KnownRefused(state.SwapRefused, a, b))
-      {
-        done = SwapEdge(state, solver, a, b, t);
-        if (!done)
-          state.NoteRefused(state.SwapRefused, a, b);
-      }
+      // No memo per edge: the tet's own (SwapKnownRefused) saves nearly as
+      // much time, and a table of refused edges held about one entry per tet.
+      done = SwapEdge(state, solver, a, b, t);
       if (!done && state.Options.swapSurface)
       {
         v = mesh.Tet(t);

@@ -1,5 +1,6 @@
 #include "RemeshState.h"
 
+#include "Hilbert.h"
 #include "Interface.h"
 #include "Metric.h"
 #include "Predicates.h"
@@ -16,11 +17,30 @@ RemeshState::RemeshState(TetMesh& mesh, const RemeshOptions& options)
 {
 }
 
+void RemeshState::Start()
+{
+  TetMesh& mesh = this->Mesh;
+  this->Background.Build(mesh);
+  this->Features.Build(mesh, this->Options.ridgeAngle, this->Options.freezeSurface);
+  this->Cavity.Attach(mesh);
+  const Index np = mesh.NumberOfPoints();
+  this->PointTet.assign(np, InvalidIndex);
+  this->BackgroundHint.resize(np);
+  this->TouchedPass.assign(np, 0);
+  this->PointChange.assign(np, 0);
+  for (Index p = 0; p < np; ++p)
+    this->BackgroundHint[p] = this->Background.TetOfInputPoint(p);
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    if (mesh.IsTetAlive(t))
+      for (int k = 0; k < 4; ++k)
+        this->PointTet[mesh.Tet(t)[k]] = t;
+}
+
 std::uint32_t RemeshState::NextTetStamp()
 {
   const std::size_t capacity = static_cast<std::size_t>(this->Mesh.TetCapacity());
   if (this->TetMark.size() < capacity)
-    this->TetMark.resize(capacity + capacity / 2 + 64, 0);
+    this->TetMark.resize(capacity, 0);
   if (++this->TetStamp == 0)
   {
     std::fill(this->TetMark.begin(), this->TetMark.end(), 0u);
@@ -33,7 +53,7 @@ std::uint32_t RemeshState::NextPointStamp()
 {
   const std::size_t np = static_cast<std::size_t>(this->Mesh.NumberOfPoints());
   if (this->PointMark.size() < np)
-    this->PointMark.resize(np + np / 2 + 64, 0);
+    this->PointMark.resize(np, 0);
   if (++this->PointStamp == 0)
   {
     std::fill(this->PointMark.begin(), this->PointMark.end(), 0u);
@@ -46,7 +66,7 @@ void RemeshState::GrowPointMarks()
 {
   const std::size_t np = static_cast<std::size_t>(this->Mesh.NumberOfPoints());
   if (this->PointMark.size() < np)
-    this->PointMark.resize(np + np / 2 + 64, 0);
+    this->PointMark.resize(np, 0);
 }
 
 double RemeshState::Length(Index a, Index b) const
@@ -59,7 +79,7 @@ double RemeshState::MetricDeterminant(Index p) const
 {
   const std::size_t i = static_cast<std::size_t>(p);
   if (i >= this->MetricDets.size())
-    this->MetricDets.resize(i + i / 2 + 64, -1.0);
+    this->MetricDets.resize(i + 1, -1.0);
   double& d = this->MetricDets[i];
   if (d < 0.0)
     d = Determinant(this->MetricRef(p));
@@ -102,7 +122,7 @@ double& CacheSlot(std::vector<double>& cache, Index t)
 {
   const std::size_t i = static_cast<std::size_t>(t);
   if (i >= cache.size())
-    cache.resize(i + i / 2 + 64, RemeshState::UnknownQuality);
+    cache.resize(i + 1, RemeshState::UnknownQuality);
   return cache[i];
 }
 } // namespace
@@ -143,7 +163,7 @@ void RemeshState::NoteTetLengths(Index t, LengthFlag flag)
 {
   const std::size_t i = static_cast<std::size_t>(t);
   if (i >= this->TetLengthFlags.size())
-    this->TetLengthFlags.resize(i + i / 2 + 64, 0);
+    this->TetLengthFlags.resize(i + 1, 0);
   this->TetLengthFlags[i] |= flag;
 }
 
@@ -162,7 +182,7 @@ void RemeshState::NoteSwapRefused(Index t)
 {
   const std::size_t i = static_cast<std::size_t>(t);
   if (i >= this->SwapRefusedTets.size())
-    this->SwapRefusedTets.resize(i + i / 2 + 64, -1);
+    this->SwapRefusedTets.resize(i + 1, -1);
   this->SwapRefusedTets[i] = this->ChangeCount;
 }
 
@@ -170,7 +190,7 @@ void RemeshState::NoteSmoothRefused(Index p)
 {
   const std::size_t i = static_cast<std::size_t>(p);
   if (i >= this->SmoothRefused.size())
-    this->SmoothRefused.resize(i + i / 2 + 64, -1);
+    this->SmoothRefused.resize(i + 1, -1);
   this->SmoothRefused[i] = this->ChangeCount;
 }
 
@@ -323,7 +343,7 @@ void RemeshState::NotePoint(Index p, PointKind kind, Index hint)
   const std::size_t need = static_cast<std::size_t>(p) + 1;
   if (this->PointTet.size() < need)
   {
-    const std::size_t grown = need + need / 2 + 64;
+    const std::size_t grown = need; // vectors grow their capacity geometrically themselves
     this->PointTet.resize(grown, InvalidIndex);
     this->BackgroundHint.resize(grown, 0);
     this->TouchedPass.resize(grown, 0);
@@ -348,12 +368,112 @@ void RemeshState::NoteRefused(RefusedEdges& edges, Index a, Index b)
 
 void RemeshState::PruneRefused()
 {
-  for (RefusedEdges* edges : { &this->SplitRefused, &this->CollapseRefused, &this->SwapRefused })
+  for (RefusedEdges* edges : { &this->SplitRefused, &this->CollapseRefused })
     edges->Prune([this](Index a, Index b, std::int64_t refused)
       {
         return refused >= std::max(this->PointChange[a], this->PointChange[b]) &&
           this->Features.Kind(a) != PointKind::Removed && this->Features.Kind(b) != PointKind::Removed;
       });
+}
+
+namespace
+{
+/// out[i] = values[width * newToOld[i] + c]; values shorter than needed (the
+/// lazily grown caches) give `fill`.
+template <typename T>
+void PermuteValues(std::vector<T>& values, const std::vector<Index>& newToOld, T fill, int width = 1)
+{
+  std::vector<T> out;
+  out.reserve(std::max(values.capacity(), width * newToOld.size())); // keep Reserve's room
+  out.resize(width * newToOld.size(), fill);
+  for (std::size_t i = 0; i < newToOld.size(); ++i)
+  {
+    const std::size_t from = static_cast<std::size_t>(width) * newToOld[i];
+    if (from + width <= values.size())
+      std::copy_n(values.begin() + from, width, out.begin() + width * i);
+  }
+  values.swap(out);
+}
+} // namespace
+
+void RemeshState::Reserve(std::size_t tets, std::size_t points)
+{
+  TetMesh& mesh = this->Mesh;
+  mesh.coords.reserve(3 * points);
+  if (!mesh.metric.empty())
+    mesh.metric.reserve(6 * points);
+  if (!mesh.pointGlobalIds.empty())
+    mesh.pointGlobalIds.reserve(points);
+  mesh.tetVertices.reserve(4 * tets);
+  mesh.tetNeighbors.reserve(4 * tets);
+  mesh.tetRefs.reserve(tets);
+  this->PointTet.reserve(points);
+  this->BackgroundHint.reserve(points);
+  this->TouchedPass.reserve(points);
+  this->PointChange.reserve(points);
+  this->MetricDets.reserve(points);
+  this->SmoothRefused.reserve(points);
+  this->PointMark.reserve(points);
+  this->TetQualities.reserve(tets);
+  this->TetQualitiesCubed.reserve(tets);
+  this->TetLengthFlags.reserve(tets);
+  this->SwapRefusedTets.reserve(tets);
+  this->TetMark.reserve(tets);
+  this->Cavity.Reserve(tets, points);
+}
+
+void RemeshState::Renumber()
+{
+  TetMesh& mesh = this->Mesh;
+  const Index np = mesh.NumberOfPoints();
+  std::vector<Index> pointOrder = HilbertOrder(mesh.coords);
+  std::vector<Index> oldToNew(static_cast<std::size_t>(np), InvalidIndex);
+  Index kept = 0;
+  for (const Index p : pointOrder)
+    if (this->Features.Kind(p) != PointKind::Removed)
+    {
+      oldToNew[p] = kept;
+      pointOrder[kept++] = p;
+    }
+  pointOrder.resize(kept);
+  PermuteValues(mesh.coords, pointOrder, 0.0, 3);
+  if (!mesh.metric.empty())
+    PermuteValues(mesh.metric, pointOrder, 0.0, 6);
+  if (!mesh.pointGlobalIds.empty())
+    PermuteValues(mesh.pointGlobalIds, pointOrder, GlobalId(-1));
+  PermuteValues(this->BackgroundHint, pointOrder, Index(0));
+  PermuteValues(this->TouchedPass, pointOrder, 0);
+  PermuteValues(this->PointChange, pointOrder, std::int64_t(0));
+  PermuteValues(this->MetricDets, pointOrder, -1.0);
+  PermuteValues(this->SmoothRefused, pointOrder, std::int64_t(-1));
+  std::fill(this->PointMark.begin(), this->PointMark.end(), 0u); // older than any stamp
+  this->PointMark.resize(static_cast<std::size_t>(kept), 0u);
+  this->Features.Renumber(oldToNew, kept);
+  for (RefusedEdges* edges : { &this->SplitRefused, &this->CollapseRefused })
+    edges->Prune([&oldToNew](Index& a, Index& b, std::int64_t) {
+      a = oldToNew[a];
+      b = oldToNew[b];
+      return a != InvalidIndex && b != InvalidIndex;
+    });
+  for (Index& v : mesh.tetVertices)
+    v = v == InvalidIndex ? InvalidIndex : oldToNew[v];
+  for (Index& v : mesh.triVertices)
+    v = v == InvalidIndex ? InvalidIndex : oldToNew[v];
+
+  const std::vector<Index> tetOrder = TetsByMinVertex(mesh);
+  PermuteValues(this->TetQualities, tetOrder, UnknownQuality);
+  PermuteValues(this->TetQualitiesCubed, tetOrder, UnknownQuality);
+  PermuteValues(this->TetLengthFlags, tetOrder, std::uint8_t(0));
+  PermuteValues(this->SwapRefusedTets, tetOrder, std::int64_t(-1));
+  std::fill(this->TetMark.begin(), this->TetMark.end(), 0u);
+  this->TetMark.resize(tetOrder.size(), 0u);
+  mesh.PermuteTets(tetOrder);
+  std::fill(this->PointTet.begin(), this->PointTet.end(), InvalidIndex);
+  this->PointTet.resize(static_cast<std::size_t>(kept), InvalidIndex);
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    for (int k = 0; k < 4; ++k)
+      this->PointTet[mesh.Tet(t)[k]] = t;
+  this->Cavity.Attach(mesh); // the triangle index, keyed by point ids
 }
 
 void RemeshState::NoteMoved(

@@ -46,6 +46,11 @@ class RemeshState
 public:
   RemeshState(TetMesh& mesh, const RemeshOptions& options);
 
+  /// Builds the background metric, the surface features, the triangle index
+  /// and the per-point arrays from the mesh (which needs its metric and its
+  /// adjacency).
+  void Start();
+
   TetMesh& Mesh;
   const RemeshOptions& Options;
   CavityOperator Cavity;
@@ -64,11 +69,22 @@ public:
   /// and metrics): the answer stays the same while neither end is in a new
   /// tet nor next to a moved point, so the operator does not ask again.
   using RefusedEdges = EdgeMemo;
-  RefusedEdges SplitRefused, CollapseRefused, SwapRefused;
+  RefusedEdges SplitRefused, CollapseRefused;
   bool KnownRefused(const RefusedEdges& edges, Index a, Index b) const;
   void NoteRefused(RefusedEdges& edges, Index a, Index b);
   /// Drops the refusals whose edge has changed since (at each pass).
   void PruneRefused();
+  /// Renumbers the points along the Hilbert curve (dropping the removed ones)
+  /// and the tets by their smallest vertex, carrying every per-point and
+  /// per-tet array and memo along: the sweeps run in index order, and on a
+  /// mesh grown by insertion (new points at the end, new tets in any hole)
+  /// index order has lost all locality. O(points + tet slots).
+  void Renumber();
+  /// Room for this many tets and points in the mesh and in every per-tet and
+  /// per-point array, so that growing to the expected output never copies a
+  /// whole array (a copy holds both at once: the peak). Reserved memory that
+  /// is never written is not resident.
+  void Reserve(std::size_t tets, std::size_t points);
   /// After p moved (its ball and neighbours given): the ball's qualities are
   /// unknown again, and p and its neighbours count as changed and touched.
   void NoteMoved(Index p, const std::vector<Index>& ball, const std::vector<Index>& neighbours);

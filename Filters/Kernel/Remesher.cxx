@@ -1,12 +1,15 @@
 #include "Remesher.h"
 
+#include "Complexity.h"
 #include "Interface.h"
 #include "Metric.h"
 #include "Predicates.h"
 #include "RemeshState.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <new>
 #include <ostream>
 #include <sstream>
 
@@ -148,26 +151,37 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
   GradeMetric(mesh, options.gradation);
 
   RemeshState state(mesh, options);
-  state.Background.Build(mesh);
-  state.Features.Build(mesh, options.ridgeAngle, options.freezeSurface);
-  state.Cavity.Attach(mesh);
-  const Index np = mesh.NumberOfPoints();
-  state.PointTet.assign(np, InvalidIndex);
-  state.BackgroundHint.resize(np);
-  state.TouchedPass.assign(np, 0);
-  state.PointChange.assign(np, 0);
-  for (Index p = 0; p < np; ++p)
-    state.BackgroundHint[p] = state.Background.TetOfInputPoint(p);
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    if (mesh.IsTetAlive(t))
-      for (int k = 0; k < 4; ++k)
-        state.PointTet[mesh.Tet(t)[k]] = t;
+  {
+    // About 4.5 to 6 tets per unit of complexity come out; reserving a little
+    // more costs address space only.
+    const double expected = 7.0 * MeshComplexity(mesh);
+    const std::size_t tets = static_cast<std::size_t>(
+      std::min(std::max<double>(expected, mesh.NumberOfTets()), 4.0e8));
+    try
+    {
+      state.Reserve(tets, tets / 5 + static_cast<std::size_t>(mesh.NumberOfPoints()));
+    }
+    catch (const std::bad_alloc&)
+    {
+      // Room refused (a metric asking for far too much): grow as needed.
+    }
+  }
+  state.Start();
 
   int quietPasses = 0;
+  Index renumberedTets = mesh.NumberOfTets();
   for (int pass = 1; pass <= options.passes; ++pass)
   {
     const Clock::time_point passStart = Clock::now();
     state.Pass = pass;
+    // Once the tet count has moved by a quarter, index order is far from
+    // spatial order: renumber so that the sweeps walk the mesh in cache order.
+    const Index tets = mesh.NumberOfTets();
+    if (options.renumber && 4 * std::abs(tets - renumberedTets) >= renumberedTets)
+    {
+      state.Renumber();
+      renumberedTets = tets;
+    }
     state.PruneRefused();
     state.Counts = RemeshPassCounts();
     state.Counts.pass = pass;

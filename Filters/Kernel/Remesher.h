@@ -41,6 +41,10 @@ struct RemeshOptions
   /// A point is not inserted closer than this (metric length) to a vertex of
   /// its cavity; short edges would only be collapsed again.
   double insertionDistance = 0.6;
+  /// The same for a vertex off the surface (the ridge) of a surface (ridge)
+  /// edge being split: 0.6 there left polar-2's ridge edges at 2.4 beside
+  /// face points within 0.02 of the ridge (Documentation/Benchmarks.md).
+  double featureInsertionDistance = 0.1;
   /// Largest Delaunay cavity (tets): the growth stops there, the cavity is
   /// still corrected; keeps each insertion's work bounded.
   int maxCavityTets = 64;
@@ -65,6 +69,10 @@ struct RemeshOptions
   /// Tets below this quality after the swaps get a collapse of one of their
   /// edges if it improves their ball (0 = off).
   double badQuality = 0.5;
+  /// Renumber points and tets along the Hilbert curve between passes when
+  /// the tet count has changed by a quarter (cache locality; the output's
+  /// point order is then not the input's).
+  bool renumber = true;
   /// Split sweeps per pass (each inserts on the edges still too long).
   int splitSweeps = 8;
 };

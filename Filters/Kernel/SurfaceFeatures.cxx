@@ -104,7 +104,7 @@ void SurfaceFeatures::Build(const TetMesh& mesh, double ridgeAngleDegrees, bool 
 void SurfaceFeatures::SetKind(Index p, PointKind kind)
 {
   if (p >= static_cast<Index>(this->Kinds.size()))
-    this->Kinds.resize(static_cast<std::size_t>(p) + 1 + this->Kinds.size() / 2,
+    this->Kinds.resize(static_cast<std::size_t>(p) + 1,
       PointKind::Interior);
   this->Kinds[p] = kind;
 }
@@ -122,6 +122,25 @@ void SurfaceFeatures::AddRidgeEdge(Index a, Index b)
 void SurfaceFeatures::RemoveRidgeEdge(Index a, Index b)
 {
   this->Ridges.erase(Key(a, b));
+}
+
+void SurfaceFeatures::Renumber(const std::vector<Index>& oldToNew, Index count)
+{
+  std::vector<PointKind> kinds(static_cast<std::size_t>(count), PointKind::Interior);
+  for (std::size_t p = 0; p < oldToNew.size() && p < this->Kinds.size(); ++p)
+    if (oldToNew[p] != InvalidIndex)
+      kinds[oldToNew[p]] = this->Kinds[p];
+  this->Kinds.swap(kinds);
+  std::unordered_set<std::uint64_t> ridges;
+  ridges.reserve(this->Ridges.size());
+  for (const std::uint64_t key : this->Ridges)
+  {
+    const Index a = oldToNew[static_cast<Index>(key >> 32)];
+    const Index b = oldToNew[static_cast<Index>(key & 0xffffffffu)];
+    if (a != InvalidIndex && b != InvalidIndex)
+      ridges.insert(Key(a, b));
+  }
+  this->Ridges.swap(ridges);
 }
 
 std::vector<Index> SurfaceFeatures::KindCounts() const

@@ -43,6 +43,9 @@ public:
   void AddRidgeEdge(Index a, Index b);
   void RemoveRidgeEdge(Index a, Index b);
   Index NumberOfRidgeEdges() const { return static_cast<Index>(this->Ridges.size()); }
+  /// After the points are renumbered (oldToNew[p], InvalidIndex for a
+  /// dropped point; `count` points remain): kinds and ridge edges follow.
+  void Renumber(const std::vector<Index>& oldToNew, Index count);
   /// Counts of each kind (for reports and tests), indexed by PointKind.
   std::vector<Index> KindCounts() const;
 

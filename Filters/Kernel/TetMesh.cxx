@@ -398,8 +398,13 @@ void TetMesh::PermuteTets(const std::vector<Index>& newToOld)
   const Index nt = TetCapacity();
   const std::size_t nn = newToOld.size();
   const bool adjacency = HasAdjacency();
-  std::vector<Index> vertices(4 * nn);
-  std::vector<int> refs(nn);
+  // The new arrays keep the old capacity: a caller's reserve survives.
+  std::vector<Index> vertices;
+  vertices.reserve(std::max(tetVertices.capacity(), 4 * nn));
+  vertices.resize(4 * nn);
+  std::vector<int> refs;
+  refs.reserve(std::max(tetRefs.capacity(), nn));
+  refs.resize(nn);
   std::vector<bool> listed(nt, false); // catches repeats without an O(n) int array
   std::vector<Index> oldToNew(adjacency ? nt : 0, InvalidIndex);
   for (std::size_t i = 0; i < nn; ++i)
@@ -415,7 +420,9 @@ void TetMesh::PermuteTets(const std::vector<Index>& newToOld)
   }
   if (adjacency)
   {
-    std::vector<Index> neighbors(4 * nn, InvalidIndex);
+    std::vector<Index> neighbors;
+    neighbors.reserve(std::max(tetNeighbors.capacity(), 4 * nn));
+    neighbors.resize(4 * nn, InvalidIndex);
     for (std::size_t i = 0; i < nn; ++i)
     {
       const Index* old = tetNeighbors.data() + 4 * newToOld[i];

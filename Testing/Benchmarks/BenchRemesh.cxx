@@ -68,6 +68,8 @@ int main(int argc, char** argv)
       const double value = eq == std::string::npos ? 1.0 : std::atof(item.c_str() + eq + 1);
       if (name == "insertionDistance")
         options.insertionDistance = value;
+      else if (name == "featureInsertionDistance")
+        options.featureInsertionDistance = value;
       else if (name == "insertionQuality")
         options.insertionQuality = value;
       else if (name == "delaunay")
@@ -86,6 +88,8 @@ int main(int argc, char** argv)
         options.collapseQualityRatio = value;
       else if (name == "collapseNewEdgeLength")
         options.collapseNewEdgeLength = value;
+      else if (name == "renumber")
+        options.renumber = value != 0;
       else if (name == "swapQuality")
         options.swapQuality = value;
       else if (name == "badQuality")
@@ -118,6 +122,7 @@ int main(int argc, char** argv)
       std::cerr << "remesh failed: " << result.error << "\n";
       return 1;
     }
+    const double peak = PeakMegabytes(); // the remesher's, before the reports' edge lists
     const ConformityReport own = EvaluateConformity(mesh, nullptr, nullptr);
     SetAnalyticMetric(mesh, kind, scale);
     report = EvaluateConformity(mesh, nullptr, nullptr);
@@ -126,7 +131,7 @@ int main(int argc, char** argv)
     std::printf("%4d %10d %10d %9.3f %9.0f %8.2f %8.3f %10s %8.0f %6s %9.2f %9.2f\n", i,
       result.inputTets, result.outputTets, result.seconds, result.outputTets / result.seconds,
       100.0 * report.lengthUnit / std::max<std::int64_t>(report.edges, 1), report.qualityMin,
-      range, PeakMegabytes(), report.IsValid() ? "valid" : "INVALID",
+      range, peak, report.IsValid() ? "valid" : "INVALID",
       100.0 * own.lengthUnit / std::max<std::int64_t>(own.edges, 1), own.lengthMax);
     std::fflush(stdout);
   }

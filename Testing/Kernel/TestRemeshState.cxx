@@ -1,0 +1,128 @@
+// The remesher's working state: renumbering between passes keeps the mesh,
+// its adjacency, the point kinds, the triangle index and the memos, and
+// drops the removed points.
+#include "Hilbert.h"
+#include "KernelTestUtilities.h"
+#include "MeshFixtures.h"
+#include "RemeshState.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+
+using namespace paraadapt;
+
+namespace
+{
+using Coords = std::array<double, 3>;
+
+std::set<std::array<Coords, 4>> TetsByCoordinates(const TetMesh& mesh)
+{
+  std::set<std::array<Coords, 4>> out;
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    if (mesh.IsTetAlive(t))
+    {
+      std::array<Coords, 4> v;
+      for (int k = 0; k < 4; ++k)
+        v[k] = mesh.Point(mesh.Tet(t)[k]);
+      std::sort(v.begin(), v.end());
+      out.insert(v);
+    }
+  return out;
+}
+
+std::map<Coords, Index> PointIds(const TetMesh& mesh)
+{
+  std::map<Coords, Index> out;
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+    out[mesh.Point(p)] = p;
+  return out;
+}
+} // namespace
+
+TEST(RemeshState, RenumberKeepsTheMeshAndItsStateAndDropsRemovedPoints)
+{
+  TetMesh mesh = MakeCubeMesh(4);
+  paraadapt_test::SetUniformMetric(mesh, 0.25);
+  // Scrambled points and a few holes: the renumbering has work to do.
+  std::vector<Index> shuffle(mesh.NumberOfPoints());
+  std::iota(shuffle.begin(), shuffle.end(), 0);
+  std::mt19937 rng(7);
+  std::shuffle(shuffle.begin(), shuffle.end(), rng);
+  RenumberPoints(mesh, shuffle);
+  ASSERT_EQ(mesh.BuildAdjacency(), 0);
+  RemeshOptions options;
+  RemeshState state(mesh, options);
+  state.Start();
+  const std::set<std::array<Coords, 4>> tetsBefore = TetsByCoordinates(mesh);
+  std::map<Coords, PointKind> kindsBefore;
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+    kindsBefore[mesh.Point(p)] = state.Features.Kind(p);
+  // An unused point marked removed, as a collapse leaves it.
+  const Index removed = mesh.AddPoint({ 0.5, 0.5, 0.5001 });
+  state.NotePoint(removed, PointKind::Removed, 0);
+  // Memos on an edge and on a tet, identified by coordinates.
+  const Index t0 = 17;
+  const Index a = mesh.Tet(t0)[0], b = mesh.Tet(t0)[1];
+  const Coords xa = mesh.Point(a), xb = mesh.Point(b);
+  std::array<Coords, 4> tetCoords;
+  for (int k = 0; k < 4; ++k)
+    tetCoords[k] = mesh.Point(mesh.Tet(t0)[k]);
+  std::sort(tetCoords.begin(), tetCoords.end());
+  state.NoteRefused(state.SplitRefused, a, b);
+  state.NoteSwapRefused(t0);
+  ASSERT_TRUE(state.KnownRefused(state.SplitRefused, a, b));
+  ASSERT_TRUE(state.SwapKnownRefused(t0));
+  const Index points = mesh.NumberOfPoints();
+
+  state.Renumber();
+
+  EXPECT_EQ(mesh.NumberOfPoints(), points - 1) << "the removed point is dropped";
+  EXPECT_EQ(TetsByCoordinates(mesh), tetsBefore);
+  // Along the Hilbert curve.
+  const std::vector<std::uint64_t> keys = HilbertKeys(mesh.coords);
+  EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()));
+  // Tets by smallest vertex.
+  for (Index t = 1; t < mesh.TetCapacity(); ++t)
+    ASSERT_LE(*std::min_element(mesh.Tet(t - 1), mesh.Tet(t - 1) + 4),
+      *std::min_element(mesh.Tet(t), mesh.Tet(t) + 4));
+  // The carried adjacency is the one the mesh has.
+  TetMesh rebuilt = mesh;
+  ASSERT_EQ(rebuilt.BuildAdjacency(), 0);
+  EXPECT_EQ(rebuilt.tetNeighbors, mesh.tetNeighbors);
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    const Index t = state.PointTet[p];
+    ASSERT_TRUE(t >= 0 && t < mesh.TetCapacity() && mesh.IsTetAlive(t));
+    const Index* v = mesh.Tet(t);
+    ASSERT_TRUE(std::find(v, v + 4, p) != v + 4) << "point " << p;
+    EXPECT_EQ(state.Features.Kind(p), kindsBefore.at(mesh.Point(p))) << "point " << p;
+  }
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.IsTriangleAlive(s))
+    {
+      const Index* v = mesh.Triangle(s);
+      EXPECT_EQ(state.TriangleOn(v[2], v[0], v[1]), s) << "triangle " << s;
+    }
+  // The memos follow their edge and their tet.
+  const std::map<Coords, Index> ids = PointIds(mesh);
+  EXPECT_TRUE(state.KnownRefused(state.SplitRefused, ids.at(xa), ids.at(xb)));
+  Index memoTet = InvalidIndex;
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+  {
+    std::array<Coords, 4> c;
+    for (int k = 0; k < 4; ++k)
+      c[k] = mesh.Point(mesh.Tet(t)[k]);
+    std::sort(c.begin(), c.end());
+    if (c == tetCoords)
+      memoTet = t;
+  }
+  ASSERT_NE(memoTet, InvalidIndex);
+  EXPECT_TRUE(state.SwapKnownRefused(memoTet));
+  EXPECT_FALSE(state.SwapKnownRefused(memoTet == 0 ? 1 : 0));
+}
