@@ -494,6 +494,9 @@ LevelRun RunLevel(std::vector<TetMesh>& pieces, const std::vector<int>& ids,
     }
     run.finishedTets += outcomes[k].finishedTets;
     run.partSeconds.push_back(outcomes[k].seconds);
+    run.partTetsIn.push_back(outcomes[k].remesh.inputTets);
+    run.partTetsOut.push_back(outcomes[k].remesh.outputTets);
+    run.partPasses.push_back(static_cast<int>(outcomes[k].remesh.passes.size()));
     if (outcomes[k].interface.NumberOfTets() > 0)
       interfaces.push_back(std::move(outcomes[k].interface));
   }
@@ -550,6 +553,9 @@ LevelAdaptResult AdaptInLevels(
     mesh = std::move(run.interface);
     stats.finishedTets = run.finishedTets;
     stats.partSeconds = run.partSeconds;
+    stats.partTetsIn = run.partTetsIn;
+    stats.partTetsOut = run.partTetsOut;
+    stats.partPasses = run.partPasses;
     for (const double t : run.partSeconds)
       stats.slowestPartSeconds = std::max(stats.slowestPartSeconds, t);
     stats.interfaceTets = mesh.NumberOfTets();

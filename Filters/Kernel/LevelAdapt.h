@@ -49,6 +49,8 @@ struct LevelStats
   double slowestPartSeconds = 0.0; // the longest remesh + split of one part
   std::vector<double> partSeconds; // per part (this process's), remesh + split
   std::vector<double> partWork;    // per part, the work it was balanced by
+  std::vector<std::int64_t> partTetsIn, partTetsOut; // per part, the remesher's
+  std::vector<int> partPasses;     // per part, the remesher's passes
 };
 
 /// What AdaptPart made of one part.
@@ -164,6 +166,8 @@ struct LevelRun
   TetMesh interface;             // the parts' interfaces, merged
   std::int64_t finishedTets = 0; // handed to the sink
   std::vector<double> partSeconds;
+  std::vector<std::int64_t> partTetsIn, partTetsOut;
+  std::vector<int> partPasses;
 };
 
 /// AdaptPart on every piece (part numbers `ids`), options.threads at a time;

@@ -166,6 +166,10 @@ int main(int argc, char** argv)
     for (const double w : first.partWork)
       std::printf(" %.4g", w);
     std::printf("\n");
+    for (std::size_t k = 0; k < first.partTetsOut.size(); ++k)
+      std::printf("  part %zu: %lld tets in, %lld out, %d passes, %.0f tets out/s\n", k,
+        static_cast<long long>(first.partTetsIn[k]), static_cast<long long>(first.partTetsOut[k]),
+        first.partPasses[k], first.partTetsOut[k] / std::max(first.partSeconds[k], 1e-9));
   }
   std::printf("\npeak memory %.0f MB (the finished pieces are kept here to "
               "measure them)\n",
