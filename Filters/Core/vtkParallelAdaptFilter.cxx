@@ -620,7 +620,8 @@ int vtkParallelAdaptFilter::RequestData(
     if (rank == 0)
     {
       stats.interfaceTets = next.NumberOfTets();
-      nextParts = paraadapt::NextLevelParts(next, stats.domainTets, level, parts, options);
+      nextParts = paraadapt::NextLevelParts(
+        next, stats.finishedTets + stats.interfaceTets, level, parts, options);
       stats.seconds = Now() - levelStart;
       levels.push_back(stats);
       if (this->Verbosity > 0)

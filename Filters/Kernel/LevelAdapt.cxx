@@ -417,13 +417,13 @@ double EstimatedTets(const TetMesh& mesh)
   return 6.0 * std::sqrt(2.0) * std::accumulate(density.begin(), density.end(), 0.0);
 }
 
-int NextLevelParts(const TetMesh& interface, std::int64_t domainTets, int level, int parts,
+int NextLevelParts(const TetMesh& interface, std::int64_t levelTets, int level, int parts,
   const LevelAdaptOptions& options)
 {
   const Index tets = interface.NumberOfTets();
   if (tets == 0)
     return 0;
-  if (level + 1 >= options.maxLevels || tets >= 0.9 * domainTets)
+  if (level + 1 >= options.maxLevels || tets >= 0.9 * levelTets)
     return 1;
   const int next = PartsForLevel(EstimatedTets(interface), options.minTetsPerPart, parts);
   return static_cast<int>(std::min<Index>(next, tets));
@@ -563,7 +563,7 @@ LevelAdaptResult AdaptInLevels(
     stats.totalFinished = result.finishedTets;
     stats.seconds = Now() - start;
     result.levels.push_back(stats);
-    parts = NextLevelParts(mesh, stats.domainTets, level, parts, opts);
+    parts = NextLevelParts(mesh, stats.finishedTets + stats.interfaceTets, level, parts, opts);
   }
   result.ok = true;
   return result;

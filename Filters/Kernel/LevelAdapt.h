@@ -135,11 +135,13 @@ double EstimatedTets(const TetMesh& mesh);
 
 /**
  * The parts of the level after `level`, whose domain is `interface`: 0 when it
- * is empty (the loop is done); one at options.maxLevels or when it did not
- * shrink below 90 % of this level's `domainTets` (so the loop always ends);
- * otherwise PartsForLevel of its EstimatedTets, never more than its tets.
+ * is empty (the loop is done); one at options.maxLevels or when it is 90 % or
+ * more of `levelTets`, this level's tets once remeshed (finished + interface),
+ * so that the loop always ends; otherwise PartsForLevel of its EstimatedTets,
+ * never more than its tets. (Against the level's input instead, a level that
+ * refines a coarse mesh always looked as if it did not shrink.)
  */
-int NextLevelParts(const TetMesh& interface, std::int64_t domainTets, int level, int parts,
+int NextLevelParts(const TetMesh& interface, std::int64_t levelTets, int level, int parts,
   const LevelAdaptOptions& options);
 
 /**

@@ -225,6 +225,27 @@ TEST(LevelAdapt, PartsShrinkWithTheWork)
   EXPECT_EQ(PartsForLevel(1e6, 0.0, 4), 4);
 }
 
+TEST(LevelAdapt, AnInterfaceLargerThanTheCoarseInputStillShrinks)
+{
+  // Level 1 refined a coarse domain: its interface outnumbers the level's input
+  // but is a small share of what the level made, so level 2 keeps its parts.
+  TetMesh interface = MakeCubeMesh(4); // 384 tets
+  paraadapt_test::SetUniformMetric(interface, 0.02);
+  LevelAdaptOptions options;
+  options.minTetsPerPart = 1000;
+  ASSERT_GT(EstimatedTets(interface), 4 * options.minTetsPerPart);
+  EXPECT_EQ(NextLevelParts(interface, 100 * 384, 1, 4, options), 4);
+  // Nearly all of the level carried over: one part, so the loop ends.
+  EXPECT_EQ(NextLevelParts(interface, 400, 1, 4, options), 1);
+  EXPECT_EQ(NextLevelParts(TetMesh(), 400, 1, 4, options), 0);
+  // The loop itself: a 162-tet cube refined into 4 parts.
+  const LoopRun run = AdaptCube(3, 0.12, 4, 1);
+  ASSERT_TRUE(run.result.ok) << run.result.error;
+  ASSERT_GE(run.result.levels.size(), 2u);
+  ASSERT_GT(run.result.levels[0].interfaceTets, run.result.levels[0].domainTets);
+  EXPECT_GT(run.result.levels[1].parts, 1);
+}
+
 TEST(LevelAdapt, PiecesFormOneConformingMeshOfTheCube)
 {
   const LoopRun run = AdaptCube(3, 0.12, 4, 2);
