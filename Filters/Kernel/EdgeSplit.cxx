@@ -262,7 +262,7 @@ std::int64_t SplitLongEdges(RemeshState& state)
     }
     if (count == 0)
     {
-      if (!anyLocked)
+      if (!anyLocked) // a locked edge was not measured: it may still be long
         state.NoteTetLengths(t, RemeshState::NoLongEdge);
       continue;
     }

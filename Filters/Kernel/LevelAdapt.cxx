@@ -411,12 +411,6 @@ void ParallelForEach(int count, int threads, const std::function<void(int)>& tas
     std::rethrow_exception(failure);
 }
 
-double EstimatedTets(const TetMesh& mesh)
-{
-  const std::vector<double> density = ComputeTetWork(mesh, WorkMode::Density);
-  return 6.0 * std::sqrt(2.0) * std::accumulate(density.begin(), density.end(), 0.0);
-}
-
 int NextLevelParts(const TetMesh& interface, std::int64_t levelTets, int level, int parts,
   const LevelAdaptOptions& options)
 {

@@ -129,10 +129,6 @@ TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces);
 /// and no more than estimatedTets / minTetsPerPart.
 int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous);
 
-/// 6 sqrt(2) x the metric density of the live tets (a unit regular tet has
-/// density 1 / (6 sqrt 2)): about the number of tets once adapted.
-double EstimatedTets(const TetMesh& mesh);
-
 /**
  * The parts of the level after `level`, whose domain is `interface`: 0 when it
  * is empty (the loop is done); one at options.maxLevels or when it is 90 % or

@@ -24,12 +24,19 @@ void RemeshState::Start()
   this->Features.Build(mesh, this->Options.ridgeAngle, this->Options.freezeSurface);
   this->Cavity.Attach(mesh);
   const Index np = mesh.NumberOfPoints();
-  this->PointTet.assign(np, InvalidIndex);
   this->BackgroundHint.resize(np);
   this->TouchedPass.assign(np, 0);
   this->PointChange.assign(np, 0);
   for (Index p = 0; p < np; ++p)
     this->BackgroundHint[p] = this->Background.TetOfInputPoint(p);
+  this->RebuildPointTets();
+}
+
+void RemeshState::RebuildPointTets()
+{
+  const TetMesh& mesh = this->Mesh;
+  std::fill(this->PointTet.begin(), this->PointTet.end(), InvalidIndex);
+  this->PointTet.resize(static_cast<std::size_t>(mesh.NumberOfPoints()), InvalidIndex);
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
     if (mesh.IsTetAlive(t))
       for (int k = 0; k < 4; ++k)
@@ -468,11 +475,7 @@ void RemeshState::Renumber()
   std::fill(this->TetMark.begin(), this->TetMark.end(), 0u);
   this->TetMark.resize(tetOrder.size(), 0u);
   mesh.PermuteTets(tetOrder);
-  std::fill(this->PointTet.begin(), this->PointTet.end(), InvalidIndex);
-  this->PointTet.resize(static_cast<std::size_t>(kept), InvalidIndex);
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    for (int k = 0; k < 4; ++k)
-      this->PointTet[mesh.Tet(t)[k]] = t;
+  this->RebuildPointTets();
   this->Cavity.Attach(mesh); // the triangle index, keyed by point ids
 }
 

@@ -189,6 +189,8 @@ public:
   void GrowPointMarks();
 
 private:
+  /// PointTet from the live tets (at the start, and after Renumber).
+  void RebuildPointTets();
   std::vector<std::uint8_t> TetLengthFlags;
   std::vector<std::int64_t> SwapRefusedTets, SmoothRefused;
   std::vector<std::uint32_t> TetMark;

@@ -1,10 +1,10 @@
 #include "Remesher.h"
 
-#include "Complexity.h"
 #include "Interface.h"
 #include "Metric.h"
 #include "Predicates.h"
 #include "RemeshState.h"
+#include "Work.h"
 
 #include <algorithm>
 #include <chrono>
@@ -152,9 +152,9 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
 
   RemeshState state(mesh, options);
   {
-    // About 4.5 to 6 tets per unit of complexity come out; reserving a little
-    // more costs address space only.
-    const double expected = 7.0 * MeshComplexity(mesh);
+    // An upper estimate of the output: reserving more than is written costs
+    // address space only.
+    const double expected = EstimatedTets(mesh);
     const std::size_t tets = static_cast<std::size_t>(
       std::min(std::max<double>(expected, mesh.NumberOfTets()), 4.0e8));
     try

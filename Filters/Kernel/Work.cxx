@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace paraadapt
@@ -456,5 +457,10 @@ std::vector<double> ComputeTriangleWork(const TetMesh& mesh, WorkMode mode)
   std::vector<double> work(static_cast<std::size_t>(mesh.TriangleCapacity()));
   ComputeTriangleWork(mesh, mode, 0, mesh.TriangleCapacity(), work.data());
   return work;
+}
+double EstimatedTets(const TetMesh& mesh)
+{
+  const std::vector<double> density = ComputeTetWork(mesh, WorkMode::Density);
+  return 6.0 * std::sqrt(2.0) * std::accumulate(density.begin(), density.end(), 0.0);
 }
 } // namespace paraadapt

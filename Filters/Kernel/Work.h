@@ -109,6 +109,11 @@ void ComputeTriangleWork(const TetMesh& mesh, WorkMode mode, Index begin, Index 
 /// Every tet slot's work, single-threaded (through the point logs when the
 /// mode needs them).
 std::vector<double> ComputeTetWork(const TetMesh& mesh, WorkMode mode);
+
+/// 6 sqrt(2) x the metric density of the live tets (a unit regular tet has
+/// density 1 / (6 sqrt 2)): about the number of tets once adapted (the
+/// remesher makes 4.5 to 6 per unit of complexity: an upper estimate).
+double EstimatedTets(const TetMesh& mesh);
 /// Every triangle slot's work, single-threaded.
 std::vector<double> ComputeTriangleWork(const TetMesh& mesh, WorkMode mode);
 } // namespace paraadapt
