@@ -6,6 +6,7 @@
 
 #include "Types.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -49,6 +50,13 @@ public:
   }
 
   std::size_t Size() const { return this->Used; }
+
+  /// Forgets every edge and keeps the table's memory for the next ones.
+  void Clear()
+  {
+    std::fill(this->Slots.begin(), this->Slots.end(), Slot{ Empty, 0 });
+    this->Used = 0;
+  }
 
   /// Keeps the edges for which keep(a, b, value) holds, in a table sized for
   /// them (stale entries would only take memory). `keep` may take a and b by

@@ -69,7 +69,12 @@ struct RingTriangulation
         split[i][j] = -1;
         for (int k = i + 1; k < j; ++k)
         {
-          const double q = std::min(std::min(best[i][k], best[k][j]), this->Triangle(i, k, j));
+          // The triangle is measured only if both sides can still beat the
+          // best so far and the threshold: no choice below either matters.
+          const double sides = std::min(best[i][k], best[k][j]);
+          if (!(sides > std::max(best[i][j], threshold)))
+            continue;
+          const double q = std::min(sides, this->Triangle(i, k, j));
           if (q > best[i][j])
           {
             best[i][j] = q;
@@ -280,6 +285,14 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
   TetMesh& mesh = state.Mesh;
   std::int64_t applied = 0;
   RingTriangulation solver;
+  // Edges refused in this sweep: the tets of a shell would each ask again for
+  // the same answer (up to the rounding of where the ring starts). It holds
+  // while neither end has changed (PointChange): every tet of the shell holds
+  // both ends, and a ring point that moves marks them. The tets are in the order of their
+  // smallest vertex, so the tets of a shell come close together in the sweep
+  // and a small window of recent refusals catches nearly every repeat.
+  RemeshState::RefusedEdges refusedEdges;
+  constexpr std::size_t RefusedWindow = 16384;
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {
@@ -291,13 +304,16 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
     {
       const Index* v = mesh.Tet(t);
       const Index a = v[TetEdges[e][0]], b = v[TetEdges[e][1]];
-      // No memo per edge: the tet's own (SwapKnownRefused) saves nearly as
-      // much time, and a table of refused edges held about one entry per tet.
+      if (state.KnownRefused(refusedEdges, a, b))
+        continue;
       done = SwapEdge(state, solver, a, b, t);
       if (!done && state.Options.swapSurface)
+        done = SwapSurfaceEdge(state, solver, a, b, t);
+      if (!done)
       {
-        v = mesh.Tet(t);
-        done = SwapSurfaceEdge(state, solver, v[TetEdges[e][0]], v[TetEdges[e][1]], t);
+        if (refusedEdges.Size() >= RefusedWindow)
+          refusedEdges.Clear();
+        state.NoteRefused(refusedEdges, a, b);
       }
     }
     for (int f = 0; f < 4 && !done; ++f)
