@@ -75,8 +75,11 @@ bool vtkParaAdaptExchange::AnyRank(bool flag, vtkMultiProcessController* control
 vtkSmartPointer<vtkUnstructuredGrid> vtkParaAdaptExchange::WithGlobalIds(
   vtkUnstructuredGrid* grid, bool cellIdsToo, vtkMultiProcessController* controller)
 {
-  const bool missing = !grid->GetPointData()->GetGlobalIds() ||
-    (cellIdsToo && !grid->GetCellData()->GetGlobalIds());
+  // An empty piece has nothing to number: the ranks left empty by a gathered
+  // interface would otherwise make every rank generate ids again.
+  const bool missing = grid->GetNumberOfPoints() > 0 &&
+    (!grid->GetPointData()->GetGlobalIds() ||
+      (cellIdsToo && grid->GetNumberOfCells() > 0 && !grid->GetCellData()->GetGlobalIds()));
   if (!controller || controller->GetNumberOfProcesses() < 2 || !AnyRank(missing, controller))
   {
     return grid;

@@ -15,6 +15,7 @@ before the timed steps. Prints the median of
 import os
 import statistics
 import sys
+import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
@@ -41,10 +42,18 @@ else:
         writer = XMLUnstructuredGridWriter(Input=cube, FileName=saved, DataMode="Binary",
                                            CompressorType="ZLib")
         writer.UpdatePipeline()
-# Point and cell global ids once, as a reader of a partitioned mesh gives them:
-# without them each filter would generate its own (vtkGenerateGlobalIds), which
-# costs more than the partition itself under MPI.
-mesh = GenerateGlobalIds(Input=pa.distribute(cube))
+# Point and cell global ids once, written as a partitioned .pvtu and read back:
+# the filters then start from a reader, as users' do. Fed directly, a
+# GenerateGlobalIds under MPI runs again for every new filter proxy that has an
+# array selection (stock Threshold too), and each filter without ids would
+# generate its own, which costs more than the partition itself.
+scratch = os.path.join(tempfile.gettempdir(), "paraadapt_bench_partition_%d" % ranks)
+os.makedirs(scratch, exist_ok=True)
+pieces = os.path.join(scratch, "mesh.pvtu")
+writer = XMLPUnstructuredGridWriter(Input=GenerateGlobalIds(Input=pa.distribute(cube)),
+                                    FileName=pieces, DataMode="Binary", CompressorType="ZLib")
+writer.UpdatePipeline()
+mesh = XMLPartitionedUnstructuredGridReader(FileName=[pieces])
 mesh.UpdatePipeline()
 tets = mesh.GetDataInformation().GetNumberOfCells()
 
