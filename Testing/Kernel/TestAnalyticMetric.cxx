@@ -184,6 +184,35 @@ TEST(AnalyticMetric, Polar2TangentialSizeIsSymmetric)
   }
 }
 
+TEST(AnalyticMetric, Polar1ChordAlongTheCylinderIsLong)
+{
+  // Why polar-1 resists unit edges: a chord between two points of the
+  // cylinder r = 0.5 with tangential span s leaves the cylinder by s^2 / (8 R),
+  // 2.5 hr for s = ht = 0.1. In the metric at its ends its radial part is
+  // s^2 / (2 R hr) = 1000 s^2 and its length sqrt((1000 s^2)^2 + (10 s)^2):
+  // 10 for s = 0.1, so unit edges need a span near 0.03, a third of ht.
+  const double R = 0.5;
+  for (const double s : { 0.1, 0.05, 0.03 })
+  {
+    const double theta = 2.0 * std::asin(s / (2.0 * R));
+    const double a[3] = { R, 0.0, 0.0 };
+    const double b[3] = { R * std::cos(theta), R * std::sin(theta), 0.0 };
+    const double chord = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const double radial = chord * std::sin(theta / 2.0) / 0.001;
+    const double tangential = chord * std::cos(theta / 2.0) / 0.1;
+    const double expected = std::hypot(radial, tangential);
+    const double length = EdgeLength(a, b, EvaluateAnalyticMetric(AnalyticMetricKind::Polar1, a),
+      EvaluateAnalyticMetric(AnalyticMetricKind::Polar1, b));
+    EXPECT_NEAR(length, expected, 1e-9 * expected) << "s = " << s;
+    EXPECT_NEAR(length, std::hypot(1000.0 * s * s, 10.0 * s), 0.02 * length) << "s = " << s;
+  }
+  const double a[3] = { R, 0.0, 0.0 };
+  const double b[3] = { R * std::cos(0.2), R * std::sin(0.2), 0.0 };
+  EXPECT_GT(EdgeLength(a, b, EvaluateAnalyticMetric(AnalyticMetricKind::Polar1, a),
+              EvaluateAnalyticMetric(AnalyticMetricKind::Polar1, b)),
+    9.0);
+}
+
 TEST(AnalyticMetric, UniformAndSpd)
 {
   std::mt19937 rng(22);
