@@ -8,7 +8,8 @@ InterfaceExtraction must not hang (ctest's timeout catches a hang), every tet
 must get a part in [0, 8), all parts must be used, and the interface and the
 completed tets must be all the tets, each once (by global cell id). Then the
 interface (gathered on rank 0: the other rank is empty again) is partitioned
-by BFS with restart and extracted once more, with the same checks.
+by BFS with restart and extracted once more, with the same checks, and its
+tets must keep the global cell ids they had in the interface.
 """
 import os
 import sys
@@ -47,7 +48,7 @@ def tets(datasets, what):
     return out
 
 
-def check_level(level, method, source):
+def check_level(level, method, source, source_ids=None):
     partition = MeshPartition(Input=source, Method=method, NumberOfParts=parts,
                               Work=["CELLS", "None"], Redistribute=0)
     split = InterfaceExtraction(Input=partition, Partition=["CELLS", "partition"], GatherInterface=1)
@@ -67,17 +68,20 @@ def check_level(level, method, source):
     completed = tets(pieces(split, 1), "level %d completed" % level)
     print("level %d: %d tets -> interface %d + completed %d" % (level, len(all_tets), len(interface), len(completed)))
     ids = sorted(i for i, _ in all_tets)
+    if source_ids is not None and ids != source_ids:
+        # Regenerated ids would no longer stitch the level's pieces to the others.
+        failures.append("level %d: the partition renumbered the global cell ids of its input" % level)
     if sorted(i for i, _ in interface + completed) != ids:
         failures.append("level %d: interface %d + completed %d tets are not the %d tets, each once"
                         % (level, len(interface), len(completed), len(all_tets)))
     if not interface or not completed:
         failures.append("level %d: an empty side (interface %d, completed %d)" % (level, len(interface), len(completed)))
-    return OutputPort(split, 0)
+    return OutputPort(split, 0), sorted(i for i, _ in interface)
 
 
 mesh = OpenDataFile(mesh_file)  # everything on rank 0, not redistributed
-interface = check_level(1, "Hilbert", mesh)
-check_level(2, "BFSRestart", interface)
+interface, interface_ids = check_level(1, "Hilbert", mesh)
+check_level(2, "BFSRestart", interface, interface_ids)
 if failures:
     pa.die("; ".join(failures))
 print("empty-rank checks passed on %d ranks" % ranks)
