@@ -36,41 +36,13 @@ Index MapKeptPoints(const TetMesh& mesh, const std::vector<char>& keep, std::vec
   return count;
 }
 
-void CopyPoints(const TetMesh& mesh, const std::vector<Index>& newId, Index count, TetMesh& out)
-{
-  const bool metric = mesh.HasMetric();
-  const bool globalIds = mesh.pointGlobalIds.size() == std::size_t(mesh.NumberOfPoints());
-  out.coords.resize(3 * std::size_t(count));
-  out.metric.resize(metric ? 6 * std::size_t(count) : 0);
-  out.pointGlobalIds.resize(count);
-  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-  {
-    const Index q = newId[p];
-    if (q == InvalidIndex)
-      continue;
-    std::copy_n(
-      mesh.coords.begin() + 3 * std::size_t(p), 3, out.coords.begin() + 3 * std::size_t(q));
-    if (metric)
-      std::copy_n(
-        mesh.metric.begin() + 6 * std::size_t(p), 6, out.metric.begin() + 6 * std::size_t(q));
-    out.pointGlobalIds[q] = globalIds ? mesh.pointGlobalIds[p] : GlobalId(p);
-  }
-}
-
 /// The source triangles that are a face of a kept tet, in source order, with
-/// their new vertices. Candidates (3 kept points) are bucketed by smallest new
-/// vertex, then every face of the new tets looks its bucket up.
-void CopySurfaceTriangles(const TetMesh& mesh, const std::vector<Index>& newId, TetMesh& out)
+/// their new vertices. `candidates` are the live source triangles with 3
+/// kept points, in source order; they are bucketed by smallest new vertex,
+/// then every face of the new tets looks its bucket up.
+void CopySurfaceTriangles(const TetMesh& mesh, const std::vector<Index>& newId,
+  const std::vector<Index>& candidates, TetMesh& out)
 {
-  std::vector<Index> candidates; // source triangle ids
-  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
-  {
-    if (!mesh.IsTriangleAlive(s))
-      continue;
-    const Index* v = mesh.Triangle(s);
-    if (newId[v[0]] != InvalidIndex && newId[v[1]] != InvalidIndex && newId[v[2]] != InvalidIndex)
-      candidates.push_back(s);
-  }
   if (candidates.empty())
     return;
   const Index np = out.NumberOfPoints();
@@ -160,6 +132,63 @@ std::vector<char> InterfaceTets(const TetMesh& mesh, const std::vector<int>& par
   return keep;
 }
 
+namespace
+{
+/// ExtractTets on a list: `oldTets` (ascending, live), `isKept(n)` for the
+/// neighbours, `newId` the new id of every kept point (InvalidIndex
+/// elsewhere) and `count` of them, `candidates` as CopySurfaceTriangles
+/// takes them. Costs the kept tets, their points and the candidates.
+template <typename IsKept>
+TetMesh ExtractListed(const TetMesh& mesh, const std::vector<Index>& oldTets, IsKept isKept,
+  const std::vector<Index>& keptPoints, const std::vector<Index>& newId,
+  const std::vector<Index>& candidates, int constrainedRef, const std::vector<char>* cutFaces)
+{
+  TetMesh out;
+  const Index count = static_cast<Index>(keptPoints.size());
+  const bool metric = mesh.HasMetric();
+  const bool globalIds = mesh.pointGlobalIds.size() == std::size_t(mesh.NumberOfPoints());
+  out.coords.resize(3 * std::size_t(count));
+  out.metric.resize(metric ? 6 * std::size_t(count) : 0);
+  out.pointGlobalIds.resize(count);
+  for (Index q = 0; q < count; ++q)
+  {
+    const Index p = keptPoints[q];
+    std::copy_n(
+      mesh.coords.begin() + 3 * std::size_t(p), 3, out.coords.begin() + 3 * std::size_t(q));
+    if (metric)
+      std::copy_n(
+        mesh.metric.begin() + 6 * std::size_t(p), 6, out.metric.begin() + 6 * std::size_t(q));
+    out.pointGlobalIds[q] = globalIds ? mesh.pointGlobalIds[p] : GlobalId(p);
+  }
+  out.tetVertices.reserve(4 * oldTets.size());
+  out.tetRefs.reserve(oldTets.size());
+  for (const Index t : oldTets)
+  {
+    const Index* v = mesh.Tet(t);
+    out.AddTet(newId[v[0]], newId[v[1]], newId[v[2]], newId[v[3]], mesh.tetRefs[t]);
+  }
+  CopySurfaceTriangles(mesh, newId, candidates, out);
+
+  // The cut: faces whose other side is dropped become constrained triangles.
+  for (Index i = 0; i < Index(oldTets.size()); ++i)
+  {
+    const Index t = oldTets[i];
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = mesh.NeighborTet(t, f);
+      const bool remoteCut = n == InvalidIndex && cutFaces && (*cutFaces)[4 * std::size_t(t) + f];
+      if (!remoteCut && (n == InvalidIndex || isKept(n)))
+        continue;
+      const Index* v = out.Tet(i);
+      out.AddTriangle(v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
+        v[TetMesh::FaceVertex(f, 2)], constrainedRef);
+    }
+  }
+  out.BuildAdjacency();
+  return out;
+}
+} // namespace
+
 TetMesh ExtractTets(const TetMesh& mesh, const std::vector<char>& keep,
   std::vector<Index>* oldTetOfNew, int constrainedRef, const std::vector<char>* cutFaces)
 {
@@ -170,40 +199,110 @@ TetMesh ExtractTets(const TetMesh& mesh, const std::vector<char>& keep,
     throw std::invalid_argument("ExtractTets needs the mesh adjacency");
   std::vector<Index> newId;
   const Index count = MapKeptPoints(mesh, keep, newId);
-  TetMesh out;
-  CopyPoints(mesh, newId, count, out);
-
+  std::vector<Index> keptPoints(count);
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+    if (newId[p] != InvalidIndex)
+      keptPoints[newId[p]] = p;
   std::vector<Index> oldTet;
   for (Index t = 0; t < nt; ++t)
     if (mesh.IsTetAlive(t) && keep[t])
       oldTet.push_back(t);
-  out.tetVertices.reserve(4 * oldTet.size());
-  out.tetRefs.reserve(oldTet.size());
-  for (const Index t : oldTet)
+  std::vector<Index> candidates; // source triangle ids
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
   {
-    const Index* v = mesh.Tet(t);
-    out.AddTet(newId[v[0]], newId[v[1]], newId[v[2]], newId[v[3]], mesh.tetRefs[t]);
+    if (!mesh.IsTriangleAlive(s))
+      continue;
+    const Index* v = mesh.Triangle(s);
+    if (newId[v[0]] != InvalidIndex && newId[v[1]] != InvalidIndex && newId[v[2]] != InvalidIndex)
+      candidates.push_back(s);
   }
-  CopySurfaceTriangles(mesh, newId, out);
-
-  // The cut: faces whose other side is dropped become constrained triangles.
-  for (Index i = 0; i < Index(oldTet.size()); ++i)
-  {
-    const Index t = oldTet[i];
-    for (int f = 0; f < 4; ++f)
-    {
-      const Index n = mesh.NeighborTet(t, f);
-      const bool remoteCut = n == InvalidIndex && cutFaces && (*cutFaces)[4 * std::size_t(t) + f];
-      if (!remoteCut && (n == InvalidIndex || keep[n]))
-        continue;
-      const Index* v = out.Tet(i);
-      out.AddTriangle(v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
-        v[TetMesh::FaceVertex(f, 2)], constrainedRef);
-    }
-  }
-  out.BuildAdjacency();
+  TetMesh out = ExtractListed(mesh, oldTet, [&keep](Index n) { return keep[n] != 0; }, keptPoints,
+    newId, candidates, constrainedRef, cutFaces);
   if (oldTetOfNew)
     oldTetOfNew->swap(oldTet);
+  return out;
+}
+
+std::vector<TetMesh> ExtractTetParts(
+  const TetMesh& mesh, const std::vector<int>& part, int parts, int constrainedRef)
+{
+  const Index nt = mesh.TetCapacity();
+  if (part.size() != static_cast<std::size_t>(nt))
+    throw std::invalid_argument("ExtractTetParts: one part per tet slot expected");
+  if (nt > 0 && !mesh.HasAdjacency())
+    throw std::invalid_argument("ExtractTetParts needs the mesh adjacency");
+  const std::size_t np = static_cast<std::size_t>(mesh.NumberOfPoints());
+  // The live tets of each part, in order (a counting sort).
+  std::vector<Index> tetStart(std::size_t(std::max(parts, 0)) + 1, 0);
+  for (Index t = 0; t < nt; ++t)
+    if (mesh.IsTetAlive(t) && part[t] >= 0 && part[t] < parts)
+      ++tetStart[part[t] + 1];
+  for (int k = 0; k < parts; ++k)
+    tetStart[k + 1] += tetStart[k];
+  std::vector<Index> tetsByPart(tetStart.back()), cursor(tetStart.begin(), tetStart.end() - 1);
+  for (Index t = 0; t < nt; ++t)
+    if (mesh.IsTetAlive(t) && part[t] >= 0 && part[t] < parts)
+      tetsByPart[cursor[part[t]]++] = t;
+  // The live triangles at each point (by their smallest point: a candidate
+  // has all three points kept, so its smallest one is kept too).
+  std::vector<Index> triStart(np + 1, 0);
+  auto smallest = [&mesh](Index s) {
+    const Index* v = mesh.Triangle(s);
+    return std::min(v[0], std::min(v[1], v[2]));
+  };
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.IsTriangleAlive(s))
+      ++triStart[smallest(s) + 1];
+  for (std::size_t p = 0; p < np; ++p)
+    triStart[p + 1] += triStart[p];
+  std::vector<Index> trianglesAt(triStart.back()), triCursor(triStart.begin(), triStart.end() - 1);
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.IsTriangleAlive(s))
+      trianglesAt[triCursor[smallest(s)]++] = s;
+
+  std::vector<TetMesh> out(std::size_t(std::max(parts, 0)));
+  std::vector<Index> newId(np, InvalidIndex), oldTets, keptPoints, candidates;
+  for (int k = 0; k < parts; ++k)
+  {
+    oldTets.assign(tetsByPart.begin() + tetStart[k], tetsByPart.begin() + tetStart[k + 1]);
+    keptPoints.clear();
+    for (const Index t : oldTets)
+      for (int i = 0; i < 4; ++i)
+      {
+        const Index p = mesh.Tet(t)[i];
+        if (newId[p] == InvalidIndex)
+        {
+          newId[p] = 0; // seen
+          keptPoints.push_back(p);
+        }
+      }
+    // In the old order: a large part reads the flags in order, a small one sorts.
+    if (keptPoints.size() * 16 > np)
+    {
+      keptPoints.clear();
+      for (std::size_t p = 0; p < np; ++p)
+        if (newId[p] != InvalidIndex)
+          keptPoints.push_back(static_cast<Index>(p));
+    }
+    else
+      std::sort(keptPoints.begin(), keptPoints.end());
+    for (Index q = 0; q < Index(keptPoints.size()); ++q)
+      newId[keptPoints[q]] = q;
+    candidates.clear();
+    for (const Index p : keptPoints)
+      for (Index i = triStart[p]; i < triStart[p + 1]; ++i)
+      {
+        const Index* v = mesh.Triangle(trianglesAt[i]);
+        if (newId[v[0]] != InvalidIndex && newId[v[1]] != InvalidIndex &&
+          newId[v[2]] != InvalidIndex)
+          candidates.push_back(trianglesAt[i]);
+      }
+    std::sort(candidates.begin(), candidates.end()); // source order
+    out[k] = ExtractListed(mesh, oldTets, [&part, k](Index n) { return part[n] == k; },
+      keptPoints, newId, candidates, constrainedRef, nullptr);
+    for (const Index p : keptPoints)
+      newId[p] = InvalidIndex;
+  }
   return out;
 }
 

@@ -66,6 +66,16 @@ TetMesh ExtractTets(const TetMesh& mesh,
   int constrainedRef = ConstrainedFaceRef,
   const std::vector<char>* cutFaces = nullptr);
 
+/**
+ * ExtractTets(mesh, keep_k, nullptr, constrainedRef) for every part k in
+ * [0, parts), keep_k the live tets with part == k, as the same meshes, but
+ * in one pass over the mesh and then the cost of each part (its tets, points
+ * and triangles), instead of a pass over the whole mesh per part. Tets with
+ * a part outside [0, parts) go nowhere. Needs adjacency.
+ */
+std::vector<TetMesh> ExtractTetParts(
+  const TetMesh& mesh, const std::vector<int>& part, int parts, int constrainedRef);
+
 /// Both sides of the split: the interface tets (InterfaceTets) and the
 /// completed ones, each through ExtractTets with `constrainedRef`.
 void SplitByInterface(const TetMesh& mesh,

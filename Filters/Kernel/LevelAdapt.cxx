@@ -70,15 +70,9 @@ SymTensor MidMetric(const SymTensor& a, const SymTensor& b)
 
 std::vector<TetMesh> ExtractParts(const TetMesh& mesh, const std::vector<int>& part, int parts)
 {
-  std::vector<TetMesh> out(static_cast<std::size_t>(parts));
-  std::vector<char> keep(mesh.TetCapacity(), 0);
-  for (int k = 0; k < parts; ++k)
-  {
-    for (Index t = 0; t < mesh.TetCapacity(); ++t)
-      keep[t] = mesh.IsTetAlive(t) && part[t] == k;
-    out[k] = ExtractTets(mesh, keep, nullptr, CutFaceRef);
-    DropMirroredTriangles(out[k]);
-  }
+  std::vector<TetMesh> out = ExtractTetParts(mesh, part, parts, CutFaceRef);
+  for (TetMesh& piece : out)
+    DropMirroredTriangles(piece);
   return out;
 }
 

@@ -68,7 +68,7 @@ struct PartOutcome
  * parts carry a CutFaceRef triangle on both sides, point global ids are kept
  * (a mesh without ids gets its local ids). A surface triangle lying on a cut
  * goes to one side only (see DropMirroredTriangles). Needs adjacency.
- * O(parts x capacity) for the flags.
+ * One pass over the mesh, then each part's own size (ExtractTetParts).
  */
 std::vector<TetMesh> ExtractParts(const TetMesh& mesh, const std::vector<int>& part, int parts);
 

@@ -1,7 +1,7 @@
 # Google Benchmark programs: run by hand (see Documentation/Benchmarks.md), not in ctest.
 file(GLOB benchmark_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Bench*.cxx")
 # Drivers with their own main(), printing tables instead of Google Benchmark output.
-set(plain_drivers BenchLevelAdapt BenchPartition BenchRemesh BenchRemeshVsMmg)
+set(plain_drivers BenchExtractParts BenchLevelAdapt BenchPartition BenchRemesh BenchRemeshVsMmg)
 foreach(bench_source IN LISTS benchmark_sources)
   get_filename_component(bench_name "${bench_source}" NAME_WE)
   add_executable(${bench_name} "${bench_source}")

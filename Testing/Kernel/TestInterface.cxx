@@ -297,3 +297,66 @@ TEST(Interface, InterfaceShrinksOverLevels)
     EXPECT_LT(sizes[3], sizes[2]) << "level 3 interface not smaller";
   }
 }
+
+TEST(Interface, ExtractTetPartsEqualsExtractTetsPerPart)
+{
+  // A cube with its boundary triangles, a dead tet and a triangle on a cut,
+  // in five parts along x, one of them empty, and tets of no part (-1).
+  TetMesh mesh = PreparedCube(5);
+  mesh.AddMissingBoundaryTriangles(3);
+  mesh.RemoveTet(7);
+  std::vector<int> part(mesh.TetCapacity(), -1);
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    if (mesh.IsTetAlive(t))
+    {
+      const double x = Centroid(mesh, t)[0];
+      part[t] = x < 0.1 ? -1 : x < 0.4 ? 0 : x < 0.7 ? 1 : 3; // part 2 stays empty
+    }
+  [&mesh, &part]
+  {
+    // A surface triangle on the 0-1 cut: both sides must carry it.
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+      for (int f = 0; f < 4 && mesh.IsTetAlive(t) && part[t] == 0; ++f)
+      {
+        const Index n = mesh.NeighborTet(t, f);
+        if (n == InvalidIndex || part[n] != 1)
+          continue;
+        const Index* v = mesh.Tet(t);
+        mesh.AddTriangle(v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
+          v[TetMesh::FaceVertex(f, 2)], 9);
+        return;
+      }
+  }();
+  const int parts = 4;
+  const std::vector<TetMesh> pieces = ExtractTetParts(mesh, part, parts, -5);
+  ASSERT_EQ(pieces.size(), std::size_t(parts));
+  Index tets = 0;
+  for (int k = 0; k < parts; ++k)
+  {
+    std::vector<char> keep(mesh.TetCapacity(), 0);
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+      keep[t] = mesh.IsTetAlive(t) && part[t] == k;
+    const TetMesh expected = ExtractTets(mesh, keep, nullptr, -5);
+    const TetMesh& got = pieces[k];
+    EXPECT_EQ(got.coords, expected.coords) << "part " << k;
+    EXPECT_EQ(got.metric, expected.metric) << "part " << k;
+    EXPECT_EQ(got.pointGlobalIds, expected.pointGlobalIds) << "part " << k;
+    EXPECT_EQ(got.tetVertices, expected.tetVertices) << "part " << k;
+    EXPECT_EQ(got.tetRefs, expected.tetRefs) << "part " << k;
+    EXPECT_EQ(got.tetNeighbors, expected.tetNeighbors) << "part " << k;
+    EXPECT_EQ(got.triVertices, expected.triVertices) << "part " << k;
+    EXPECT_EQ(got.triRefs, expected.triRefs) << "part " << k;
+    tets += got.NumberOfTets();
+    if (k == 2)
+      EXPECT_EQ(got.NumberOfTets(), 0);
+    else
+      EXPECT_GT(got.NumberOfTriangles(), 0) << "part " << k;
+  }
+  Index kept = 0;
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    kept += mesh.IsTetAlive(t) && part[t] >= 0;
+  EXPECT_EQ(tets, kept);
+  EXPECT_EQ(CountTrianglesWithRef(pieces[0], 9), 1);
+  EXPECT_EQ(CountTrianglesWithRef(pieces[1], 9), 1);
+  EXPECT_THROW(ExtractTetParts(mesh, std::vector<int>(3, 0), 2, -5), std::invalid_argument);
+}
