@@ -47,7 +47,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="ThreadsPerRank" command="SetThreadsPerRank" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="1024"/>
-        <Documentation>Parts remeshed at once on each rank, in threads (level 1 has ranks x threads parts).</Documentation>
+        <Documentation>Parts remeshed at once on each rank, in threads (level 1 has ranks x threads parts). Each rank needs as many cores: Open MPI binds a rank to one core by default for one or two ranks (start mpiexec with --bind-to none); the filter warns when its CPU affinity has fewer cores.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MinimumTetsPerPart" command="SetMinimumTetsPerPart" number_of_elements="1" default_values="100000">
         <DoubleRangeDomain name="range" min="0"/>

@@ -45,6 +45,10 @@
 #include <sstream>
 #include <unordered_map>
 
+#ifdef __linux__
+#include <sched.h>
+#endif
+
 vtkStandardNewMacro(vtkParallelAdaptFilter);
 vtkCxxSetObjectMacro(vtkParallelAdaptFilter, Controller, vtkMultiProcessController);
 
@@ -55,6 +59,18 @@ using Exchange = vtkParaAdaptExchange;
 
 namespace
 {
+/// Cores this process may run on (its CPU affinity), or 0 if unknown.
+int UsableCores()
+{
+#ifdef __linux__
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0)
+    return CPU_COUNT(&set);
+#endif
+  return 0;
+}
+
 constexpr int SizeTag = 93071;
 constexpr int DataTag = 93072;
 constexpr vtkIdType Chunk = vtkIdType(1) << 28; // MPI counts are ints: send in 256 MB chunks
@@ -434,6 +450,15 @@ int vtkParallelAdaptFilter::RequestData(
   // redistributed ----
   const int threads = this->ThreadsPerRank;
   const int firstParts = ranks * threads;
+  const int usableCores = UsableCores();
+  if (threads > 1 && usableCores > 0 && usableCores < threads)
+  {
+    // Open MPI binds each rank to one core by default: the threads would take
+    // turns on it (a 1-rank, 2-thread run took twice the serial time here).
+    vtkWarningMacro("ThreadsPerRank is " << threads << " but this process may run on "
+      << usableCores << " core(s) (its CPU affinity): the threads will share them. "
+      << "Under Open MPI start with mpiexec --bind-to none.");
+  }
   paraadapt::LevelAdaptOptions options;
   options.parts = firstParts;
   options.threads = threads;
