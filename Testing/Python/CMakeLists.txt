@@ -5,8 +5,10 @@ set(plugin "$<TARGET_FILE:ParaAdapt>")
 set(data "${PROJECT_SOURCE_DIR}/Data")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set(mpi_flags ${MPIEXEC_NUMPROC_FLAG})
-# Root (CI, containers) needs these flags; they are harmless otherwise.
-set(mpi_extra --allow-run-as-root --oversubscribe)
+# Root (CI, containers) needs the first two flags; they are harmless otherwise.
+# Without the third, Open MPI binds a 1- or 2-rank job's ranks to one core
+# each, and the threaded tests' threads would share it.
+set(mpi_extra --allow-run-as-root --oversubscribe --bind-to none)
 
 # paraadapt_add_pvbatch_test(NAME script RANKS n [XVFB] ARGS ...)
 function(paraadapt_add_pvbatch_test name script)
