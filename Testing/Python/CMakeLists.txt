@@ -99,3 +99,23 @@ add_test(NAME Pvbatch.ParallelAdaptRankDies
     ${MPIEXEC_EXECUTABLE} ${mpi_extra} -- ${PARAADAPT_PVBATCH} ${plugin}
     "${data}/cube-linear-00.mesh" "${out}/RankDies")
 set_tests_properties(Pvbatch.ParallelAdaptRankDies PROPERTIES LABELS "pvbatch" TIMEOUT 300)
+# Threads need cores: pinned to one core (as Open MPI pins a 1- or 2-rank job's
+# ranks by default), a 2-thread job must say that its threads will share it;
+# on two cores it must not.
+find_program(PARAADAPT_TASKSET taskset)
+if(PARAADAPT_TASKSET)
+  set(affinity_job ${PARAADAPT_PVBATCH} "${PROJECT_SOURCE_DIR}/scripts/paraadapt_main.py"
+    --plugin ${plugin} --input "${data}/cube-linear-00.mesh" --metric cube-linear
+    --complexity 2000 --threads 2 --overwrite --no-report)
+  add_test(NAME Pvbatch.ParallelAdapt.ThreadsOnOneCoreWarn
+    COMMAND ${PARAADAPT_TASKSET} -c 0 ${affinity_job} --output "${out}/affinity-one-core.pvtu")
+  set_tests_properties(Pvbatch.ParallelAdapt.ThreadsOnOneCoreWarn PROPERTIES LABELS "pvbatch"
+    TIMEOUT 300 PASS_REGULAR_EXPRESSION "may run on 1 core\\(s\\)")
+  cmake_host_system_information(RESULT host_cores QUERY NUMBER_OF_LOGICAL_CORES)
+  if(host_cores GREATER_EQUAL 2)
+    add_test(NAME Pvbatch.ParallelAdapt.ThreadsOnTwoCoresQuiet
+      COMMAND ${PARAADAPT_TASKSET} -c 0,1 ${affinity_job} --output "${out}/affinity-two-cores.pvtu")
+    set_tests_properties(Pvbatch.ParallelAdapt.ThreadsOnTwoCoresQuiet PROPERTIES LABELS "pvbatch"
+      TIMEOUT 300 FAIL_REGULAR_EXPRESSION "CPU affinity")
+  endif()
+endif()
