@@ -17,9 +17,10 @@ SortedTriple Sorted(Index a, Index b, Index c)
   return s;
 }
 
-/// New id of every point the kept tets use, in the old order; InvalidIndex
-/// for the others. Returns the number of kept points.
-Index MapKeptPoints(const TetMesh& mesh, const std::vector<char>& keep, std::vector<Index>& newId)
+/// New id of every point the kept tets use, in the old order (InvalidIndex
+/// for the others), and the kept points in that order.
+void MapKeptPoints(const TetMesh& mesh, const std::vector<char>& keep, std::vector<Index>& newId,
+  std::vector<Index>& keptPoints)
 {
   const Index np = mesh.NumberOfPoints();
   newId.assign(np, InvalidIndex);
@@ -29,11 +30,13 @@ Index MapKeptPoints(const TetMesh& mesh, const std::vector<char>& keep, std::vec
       for (int k = 0; k < 4; ++k)
         newId[mesh.Tet(t)[k]] = 0;
   }
-  Index count = 0;
+  keptPoints.clear();
   for (Index p = 0; p < np; ++p)
     if (newId[p] == 0)
-      newId[p] = count++;
-  return count;
+    {
+      newId[p] = static_cast<Index>(keptPoints.size());
+      keptPoints.push_back(p);
+    }
 }
 
 /// The source triangles that are a face of a kept tet, in source order, with
@@ -135,9 +138,10 @@ std::vector<char> InterfaceTets(const TetMesh& mesh, const std::vector<int>& par
 namespace
 {
 /// ExtractTets on a list: `oldTets` (ascending, live), `isKept(n)` for the
-/// neighbours, `newId` the new id of every kept point (InvalidIndex
-/// elsewhere) and `count` of them, `candidates` as CopySurfaceTriangles
-/// takes them. Costs the kept tets, their points and the candidates.
+/// neighbours, `keptPoints` the points they use in the old order and `newId`
+/// their new ids (InvalidIndex elsewhere), `candidates` as
+/// CopySurfaceTriangles takes them. Costs the kept tets, their points and
+/// the candidates.
 template <typename IsKept>
 TetMesh ExtractListed(const TetMesh& mesh, const std::vector<Index>& oldTets, IsKept isKept,
   const std::vector<Index>& keptPoints, const std::vector<Index>& newId,
@@ -197,12 +201,8 @@ TetMesh ExtractTets(const TetMesh& mesh, const std::vector<char>& keep,
     throw std::invalid_argument("ExtractTets: one flag per tet slot expected");
   if (mesh.TetCapacity() > 0 && !mesh.HasAdjacency())
     throw std::invalid_argument("ExtractTets needs the mesh adjacency");
-  std::vector<Index> newId;
-  const Index count = MapKeptPoints(mesh, keep, newId);
-  std::vector<Index> keptPoints(count);
-  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-    if (newId[p] != InvalidIndex)
-      keptPoints[newId[p]] = p;
+  std::vector<Index> newId, keptPoints;
+  MapKeptPoints(mesh, keep, newId, keptPoints);
   std::vector<Index> oldTet;
   for (Index t = 0; t < nt; ++t)
     if (mesh.IsTetAlive(t) && keep[t])

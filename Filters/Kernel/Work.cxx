@@ -458,6 +458,7 @@ std::vector<double> ComputeTriangleWork(const TetMesh& mesh, WorkMode mode)
   ComputeTriangleWork(mesh, mode, 0, mesh.TriangleCapacity(), work.data());
   return work;
 }
+
 double EstimatedTets(const TetMesh& mesh)
 {
   const std::vector<double> density = ComputeTetWork(mesh, WorkMode::Density);

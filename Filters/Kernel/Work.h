@@ -114,6 +114,7 @@ std::vector<double> ComputeTetWork(const TetMesh& mesh, WorkMode mode);
 /// density 1 / (6 sqrt 2)): about the number of tets once adapted (the
 /// remesher makes 4.5 to 6 per unit of complexity: an upper estimate).
 double EstimatedTets(const TetMesh& mesh);
+
 /// Every triangle slot's work, single-threaded.
 std::vector<double> ComputeTriangleWork(const TetMesh& mesh, WorkMode mode);
 } // namespace paraadapt
