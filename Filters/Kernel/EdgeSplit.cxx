@@ -257,7 +257,7 @@ std::int64_t SplitLongEdges(RemeshState& state)
         continue;
       }
       const double l = state.Length(a, b);
-      if (l > limit)
+      if (l > limit && !state.IsFrozenEdge(a, b))
         candidates[count++] = { l, e };
     }
     if (count == 0)

@@ -23,6 +23,11 @@ void RemeshState::Start()
   this->Background.Build(mesh);
   this->Features.Build(mesh, this->Options.ridgeAngle, this->Options.freezeSurface);
   this->Cavity.Attach(mesh);
+  this->FrozenEdges.Clear();
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.IsTriangleAlive(s) && IsConstrainedRef(mesh.triRefs[s]))
+      for (int k = 0; k < 3; ++k)
+        this->FrozenEdges.Set(mesh.Triangle(s)[k], mesh.Triangle(s)[(k + 1) % 3], 1);
   const Index np = mesh.NumberOfPoints();
   this->BackgroundHint.resize(np);
   this->TouchedPass.assign(np, 0);
@@ -456,7 +461,7 @@ void RemeshState::Renumber()
   std::fill(this->PointMark.begin(), this->PointMark.end(), 0u); // older than any stamp
   this->PointMark.resize(static_cast<std::size_t>(kept), 0u);
   this->Features.Renumber(oldToNew, kept);
-  for (RefusedEdges* edges : { &this->SplitRefused, &this->CollapseRefused })
+  for (EdgeMemo* edges : { &this->SplitRefused, &this->CollapseRefused, &this->FrozenEdges })
     edges->Prune([&oldToNew](Index& a, Index& b, std::int64_t) {
       a = oldToNew[a];
       b = oldToNew[b];

@@ -74,6 +74,16 @@ public:
   void NoteRefused(RefusedEdges& edges, Index a, Index b);
   /// Drops the refusals whose edge has changed since (at each pass).
   void PruneRefused();
+  /// The edges of constrained triangles: no operation may split them, and
+  /// the split sweep skips them instead of asking the cavity operator, which
+  /// refused them every sweep (most of the refusals of a part whose cut runs
+  /// through a fine layer of the metric). Built by Start.
+  EdgeMemo FrozenEdges;
+  bool IsFrozenEdge(Index a, Index b) const
+  {
+    return this->Features.Kind(a) == PointKind::Frozen &&
+      this->Features.Kind(b) == PointKind::Frozen && this->FrozenEdges.Find(a, b, 0) != 0;
+  }
   /// Renumbers the points along the Hilbert curve (dropping the removed ones)
   /// and the tets by their smallest vertex, carrying every per-point and
   /// per-tet array and memo along: the sweeps run in index order, and on a

@@ -2,6 +2,7 @@
 // its adjacency, the point kinds, the triangle index and the memos, and
 // drops the removed points.
 #include "Hilbert.h"
+#include "Interface.h"
 #include "KernelTestUtilities.h"
 #include "MeshFixtures.h"
 #include "RemeshState.h"
@@ -125,4 +126,54 @@ TEST(RemeshState, RenumberKeepsTheMeshAndItsStateAndDropsRemovedPoints)
   ASSERT_NE(memoTet, InvalidIndex);
   EXPECT_TRUE(state.SwapKnownRefused(memoTet));
   EXPECT_FALSE(state.SwapKnownRefused(memoTet == 0 ? 1 : 0));
+}
+
+TEST(RemeshState, FrozenEdgesAreTheConstrainedTrianglesEdgesBeforeAndAfterRenumbering)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  paraadapt_test::SetUniformMetric(mesh, 0.25);
+  ASSERT_EQ(mesh.BuildAdjacency(), 0);
+  mesh.AddMissingBoundaryTriangles(1);
+  // The face x = 0 constrained, the others ordinary surface.
+  using Edge = std::pair<Coords, Coords>;
+  auto edgeOf = [&mesh](Index a, Index b) {
+    const Coords x = mesh.Point(a), y = mesh.Point(b);
+    return x < y ? Edge(x, y) : Edge(y, x);
+  };
+  std::set<Edge> constrained;
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+  {
+    const Index* v = mesh.Triangle(s);
+    if (mesh.Point(v[0])[0] == 0.0 && mesh.Point(v[1])[0] == 0.0 && mesh.Point(v[2])[0] == 0.0)
+    {
+      mesh.triRefs[s] = ConstrainedFaceRef;
+      for (int k = 0; k < 3; ++k)
+        constrained.insert(edgeOf(v[k], v[(k + 1) % 3]));
+    }
+  }
+  ASSERT_FALSE(constrained.empty());
+  RemeshOptions options;
+  RemeshState state(mesh, options);
+  state.Start();
+  auto check = [&](const char* when) {
+    std::size_t frozen = 0;
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    {
+      if (!mesh.IsTetAlive(t))
+        continue;
+      const Index* v = mesh.Tet(t);
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+        {
+          const bool expected = constrained.count(edgeOf(v[i], v[j])) != 0;
+          ASSERT_EQ(state.IsFrozenEdge(v[i], v[j]), expected) << when;
+          ASSERT_EQ(state.IsFrozenEdge(v[j], v[i]), expected) << when;
+          frozen += expected;
+        }
+    }
+    EXPECT_GT(frozen, 0u) << when;
+  };
+  check("after Start");
+  state.Renumber();
+  check("after Renumber");
 }
