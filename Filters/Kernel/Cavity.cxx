@@ -382,6 +382,10 @@ CavityState CavityOperator::SeedEdge(const TetMesh& mesh, Index a, Index b, Inde
         return state;
     }
   }
+  // The growth visits the cavity in this order, and stops at the size limit:
+  // in index order the cavity is the same from whichever tet of the shell
+  // the edge was found (so a refusal holds for the edge, not for the tet).
+  std::sort(this->CavityTets.begin(), this->CavityTets.end());
   this->RequiredCount = static_cast<Index>(this->CavityTets.size());
   return CavityState::Ok;
 }
