@@ -20,6 +20,8 @@ const int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, {
 /// along the edge: at s = sqrt(lb) / (sqrt(la) + sqrt(lb)) from a.
 Point3 MetricMidpoint(const RemeshState& state, Index a, Index b)
 {
+  if (a > b) // the same point, to the last bit, whichever way the edge is met
+    std::swap(a, b);
   const double* xa = state.Mesh.PointPtr(a);
   const double* xb = state.Mesh.PointPtr(b);
   const double v[3] = { xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2] };
@@ -198,7 +200,7 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
 {
   TetMesh& mesh = state.Mesh;
   const Point3 p = MetricMidpoint(state, a, b);
-  Index hint = state.BackgroundHint[a];
+  Index hint = state.BackgroundHint[std::min(a, b)];
   const SymTensor m = state.Background.Evaluate(p.data(), hint);
   Index q = InvalidIndex;
   tooClose = TooClose(state, a, b, t, p, m);
