@@ -193,9 +193,22 @@ bool BisectShell(RemeshState& state, Index a, Index b, Index t, const Point3& p,
   return true;
 }
 
+/// The points of the cavity built last, each once (in state.PointsA).
+const std::vector<Index>& CavityPoints(RemeshState& state)
+{
+  std::vector<Index>& points = state.PointsA;
+  points.clear();
+  for (const Index t : state.Cavity.Tets())
+    points.insert(points.end(), state.Mesh.Tet(t), state.Mesh.Tet(t) + 4);
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  return points;
+}
+
 /// Splits the edge ab of tet t at its metric midpoint: by the Delaunay
 /// cavity in the volume, by the shell on the surface. `tooClose` tells a
-/// refusal that depends on the shell of ab alone.
+/// refusal that depends on the shell of ab alone; a refusal for a poor ball
+/// is noted with its cavity (state.PoorBallRefused).
 bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
 {
   TetMesh& mesh = state.Mesh;
@@ -210,7 +223,12 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
     ? state.Cavity.BuildEdgeCavity(mesh, p.data(), m, a, b, t)
     : CavityState::OnSurface;
   if (result == CavityState::Ok && !GoodBall(state, p, m))
-    return false; // a poor ball: the next sweep may find a better point
+  {
+    // A poor ball: another sweep may find a better point, once the cavity
+    // has changed.
+    state.PoorBallRefused.Note(a, b, state.ChangeCount, CavityPoints(state));
+    return false;
+  }
   if (result == CavityState::Ok)
     result = state.Cavity.InsertIntoCavity(mesh, p, m, &q);
   if (result == CavityState::Ok)
@@ -279,7 +297,7 @@ std::int64_t SplitLongEdges(RemeshState& state)
       a = v[TetEdges[candidates[i].second][0]];
       b = v[TetEdges[candidates[i].second][1]];
       // "Too close" sees the shell of ab only: not asked again until it changes.
-      if (state.KnownRefused(state.SplitRefused, a, b))
+      if (state.KnownRefused(state.SplitRefused, a, b) || state.PoorBallKnown(a, b))
         continue;
       bool tooClose = false;
       done = SplitEdge(state, a, b, t, tooClose);

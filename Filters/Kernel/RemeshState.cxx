@@ -461,6 +461,7 @@ void RemeshState::Renumber()
   std::fill(this->PointMark.begin(), this->PointMark.end(), 0u); // older than any stamp
   this->PointMark.resize(static_cast<std::size_t>(kept), 0u);
   this->Features.Renumber(oldToNew, kept);
+  this->PoorBallRefused.Clear(); // its point lists would need renaming; they are only asked again
   for (EdgeMemo* edges : { &this->SplitRefused, &this->CollapseRefused, &this->FrozenEdges })
     edges->Prune([&oldToNew](Index& a, Index& b, std::int64_t) {
       a = oldToNew[a];

@@ -8,6 +8,7 @@
 #include "BackgroundMetric.h"
 #include "Cavity.h"
 #include "EdgeMemo.h"
+#include "RefusedCavities.h"
 #include "Remesher.h"
 #include "SurfaceFeatures.h"
 #include "TetMesh.h"
@@ -74,6 +75,14 @@ public:
   void NoteRefused(RefusedEdges& edges, Index a, Index b);
   /// Drops the refusals whose edge has changed since (at each pass).
   void PruneRefused();
+  /// Splits refused for the ball their Delaunay cavity would make, with the
+  /// cavity's points: asked again once one of them has changed.
+  RefusedCavities PoorBallRefused;
+  bool PoorBallKnown(Index a, Index b) const
+  {
+    return this->PoorBallRefused.Known(
+      a, b, [this](Index p) { return this->PointChange[p]; });
+  }
   /// The edges of constrained triangles: no operation may split them, and
   /// the split sweep skips them instead of asking the cavity operator, which
   /// refused them every sweep (most of the refusals of a part whose cut runs
