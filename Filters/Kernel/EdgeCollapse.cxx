@@ -222,8 +222,14 @@ std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow)
   {
     if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.TetQuality(t) >= qualityBelow)
       continue;
-    // Shortest edges first: removing their point changes the least.
+    // A tet with a point on a cut goes to the next level, which remeshes it
+    // without the cut: collapsing it here only undoes the splits beside the
+    // frozen faces, which then come again, pass after pass (the churn of a
+    // part whose cut crosses a fine layer of the metric).
     const Index* v = mesh.Tet(t);
+    if (state.IsOnCut(v[0]) || state.IsOnCut(v[1]) || state.IsOnCut(v[2]) || state.IsOnCut(v[3]))
+      continue;
+    // Shortest edges first: removing their point changes the least.
     std::pair<double, int> edges[6];
     for (int e = 0; e < 6; ++e)
       edges[e] = { state.Length(v[TetEdges[e][0]], v[TetEdges[e][1]]), e };

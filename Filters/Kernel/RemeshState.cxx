@@ -29,6 +29,11 @@ void RemeshState::Start()
       for (int k = 0; k < 3; ++k)
         this->FrozenEdges.Set(mesh.Triangle(s)[k], mesh.Triangle(s)[(k + 1) % 3], 1);
   const Index np = mesh.NumberOfPoints();
+  this->OnCut.assign(np, 0);
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.IsTriangleAlive(s) && mesh.triRefs[s] == CutFaceRef)
+      for (int k = 0; k < 3; ++k)
+        this->OnCut[mesh.Triangle(s)[k]] = 1;
   this->BackgroundHint.resize(np);
   this->TouchedPass.assign(np, 0);
   this->PointChange.assign(np, 0);
@@ -458,6 +463,7 @@ void RemeshState::Renumber()
   PermuteValues(this->PointChange, pointOrder, std::int64_t(0));
   PermuteValues(this->MetricDets, pointOrder, -1.0);
   PermuteValues(this->SmoothRefused, pointOrder, std::int64_t(-1));
+  PermuteValues(this->OnCut, pointOrder, char(0));
   std::fill(this->PointMark.begin(), this->PointMark.end(), 0u); // older than any stamp
   this->PointMark.resize(static_cast<std::size_t>(kept), 0u);
   this->Features.Renumber(oldToNew, kept);

@@ -93,6 +93,13 @@ public:
     return this->Features.Kind(a) == PointKind::Frozen &&
       this->Features.Kind(b) == PointKind::Frozen && this->FrozenEdges.Find(a, b, 0) != 0;
   }
+  /// Per point, 1 on a CutFaceRef triangle: a cut of the parallel loop,
+  /// frozen now and remeshed at the next level with the tets around it.
+  std::vector<char> OnCut;
+  bool IsOnCut(Index p) const
+  {
+    return static_cast<std::size_t>(p) < this->OnCut.size() && this->OnCut[p] != 0;
+  }
   /// Renumbers the points along the Hilbert curve (dropping the removed ones)
   /// and the tets by their smallest vertex, carrying every per-point and
   /// per-tet array and memo along: the sweeps run in index order, and on a
@@ -232,6 +239,8 @@ std::int64_t SplitLongEdges(RemeshState& state);
 std::int64_t CollapseShortEdges(RemeshState& state);
 /// Collapses an edge of every tet below `qualityBelow` when that raises the
 /// worst quality of the ball (any edge length, new edges up to 1.5 x longer).
+/// Not the tets with a point on a cut (RemeshState::IsOnCut), which the next
+/// level of the parallel loop remeshes.
 std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow);
 std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow);
 std::int64_t SmoothPoints(RemeshState& state);

@@ -177,3 +177,43 @@ TEST(RemeshState, FrozenEdgesAreTheConstrainedTrianglesEdgesBeforeAndAfterRenumb
   state.Renumber();
   check("after Renumber");
 }
+
+TEST(RemeshState, OnCutMarksThePointsOfCutTrianglesBeforeAndAfterRenumbering)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  paraadapt_test::SetUniformMetric(mesh, 0.25);
+  ASSERT_EQ(mesh.BuildAdjacency(), 0);
+  mesh.AddMissingBoundaryTriangles(1);
+  // The face z = 1 is a cut of the parallel loop, x = 0 constrained for good.
+  std::set<Coords> onCut;
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+  {
+    const Index* v = mesh.Triangle(s);
+    bool z1 = true, x0 = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      z1 = z1 && mesh.Point(v[k])[2] == 1.0;
+      x0 = x0 && mesh.Point(v[k])[0] == 0.0;
+    }
+    if (z1)
+    {
+      mesh.triRefs[s] = CutFaceRef;
+      for (int k = 0; k < 3; ++k)
+        onCut.insert(mesh.Point(v[k]));
+    }
+    else if (x0)
+      mesh.triRefs[s] = ConstrainedFaceRef;
+  }
+  ASSERT_EQ(onCut.size(), 16u);
+  RemeshOptions options;
+  RemeshState state(mesh, options);
+  state.Start();
+  auto check = [&](const char* when) {
+    for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+      ASSERT_EQ(state.IsOnCut(p), onCut.count(mesh.Point(p)) != 0) << when;
+  };
+  check("after Start");
+  state.Renumber();
+  check("after Renumber");
+  EXPECT_FALSE(state.IsOnCut(mesh.NumberOfPoints())) << "a point added later";
+}
