@@ -74,7 +74,14 @@ def main():
     reader = OpenDataFile(args.input)
     if reader is None:
         pa.die("no reader for '%s'" % args.input)
-    mesh = pa.distribute(reader)
+    if args.levels == 0 and args.input.endswith(".pvtu"):
+        # The pieces of a .pvtu (an adaptation's output) repeat their seam
+        # points: merged, as the report of an adaptation reads its output;
+        # unmerged, every seam face would count as an uncovered boundary face.
+        # The reader spreads the pieces over the ranks.
+        mesh = CleantoGrid(Input=reader)
+    else:
+        mesh = pa.distribute(reader)
     if args.metric != "none":
         mesh = AnalyticMetric(Input=mesh, MetricName=args.metric, Complexity=args.complexity)
 

@@ -4,7 +4,8 @@
 
 With --levels 0: a .pvtu that ParaView reads back with the cell count and the
 report of the input, and the Medit round trip. Then the parallel adaptation:
-a .pvtu whose pieces ParaView reads back as one valid conforming mesh.
+a .pvtu whose pieces ParaView reads back as one valid conforming mesh, and
+that --levels 0 reports valid too.
 """
 import os
 import shutil
@@ -78,6 +79,14 @@ if not valid:
     pa.die("the adapted .pvtu is not a valid conforming mesh")
 if tets < 10000:
     pa.die("the adapted mesh has only %d cells: nothing was refined" % tets)
+
+# The adapted .pvtu as the input of a report (--levels 0): its pieces (several
+# under MPI) are one valid mesh, not pieces with uncovered seams.
+reported = os.path.join(out_dir, "reported.pvtu")
+sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", adapted, "--metric", "cube-linear",
+            "--complexity", "4000", "--output", reported, "--levels", "0"]
+paraadapt_main.main()
+print("the adapted .pvtu reported valid with --levels 0")
 
 # The same file must not be overwritten without --overwrite.
 sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", mesh_file, "--output", output]
