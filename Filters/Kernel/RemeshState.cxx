@@ -23,17 +23,20 @@ void RemeshState::Start()
   this->Background.Build(mesh);
   this->Features.Build(mesh, this->Options.ridgeAngle, this->Options.freezeSurface);
   this->Cavity.Attach(mesh);
-  this->FrozenEdges.Clear();
-  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
-    if (mesh.IsTriangleAlive(s) && IsConstrainedRef(mesh.triRefs[s]))
-      for (int k = 0; k < 3; ++k)
-        this->FrozenEdges.Set(mesh.Triangle(s)[k], mesh.Triangle(s)[(k + 1) % 3], 1);
   const Index np = mesh.NumberOfPoints();
+  this->FrozenEdges.Clear();
   this->OnCut.assign(np, 0);
   for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
-    if (mesh.IsTriangleAlive(s) && mesh.triRefs[s] == CutFaceRef)
-      for (int k = 0; k < 3; ++k)
-        this->OnCut[mesh.Triangle(s)[k]] = 1;
+  {
+    if (!mesh.IsTriangleAlive(s) || !IsConstrainedRef(mesh.triRefs[s]))
+      continue;
+    const Index* v = mesh.Triangle(s);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->FrozenEdges.Set(v[k], v[(k + 1) % 3], 1);
+      this->OnCut[v[k]] = this->OnCut[v[k]] || mesh.triRefs[s] == CutFaceRef;
+    }
+  }
   this->BackgroundHint.resize(np);
   this->TouchedPass.assign(np, 0);
   this->PointChange.assign(np, 0);
