@@ -26,6 +26,8 @@ def load_plugin(path, ns):
     LoadPlugin(path, remote=False, ns=ns)
     if servermanager.ActiveConnection and servermanager.ActiveConnection.IsRemote():
         LoadPlugin(path, remote=True, ns=ns)
+    from paraview import simple
+    simple._add_functions(globals())  # for the helpers below
 
 
 def rank_info():
@@ -66,6 +68,19 @@ def conformity_report(proxy):
         "non_positive_tets", "over_shared_faces", "uncovered_faces", "overlapping_faces",
         "orphan_triangles"))
     return text, valid
+
+
+def merged_report(path, metric, complexity):
+    """(report text, mesh is valid) of a .pvtu as ParaView shows it: one mesh,
+    the pieces' seam points merged; measured in the analytic metric `metric`
+    scaled to `complexity`, or in the mesh's own `metric` array (metric "none").
+    Needs load_plugin first."""
+    source = CleantoGrid(Input=OpenDataFile(path))
+    if metric != "none":
+        source = AnalyticMetric(Input=source, MetricName=metric, Complexity=complexity)
+    conformity = MetricConformity(Input=source, Metric=["POINTS", "metric"])
+    conformity.PrintReport = 0
+    return conformity_report(conformity)
 
 
 def write_pvtu(source, filename):

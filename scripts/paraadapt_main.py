@@ -111,13 +111,7 @@ def main():
         print("wrote %s" % args.output)
     if args.no_report:
         return
-    # The .pvtu as ParaView reads it, points of the pieces merged into one mesh.
-    back = CleantoGrid(Input=OpenDataFile(args.output))
-    if args.metric != "none":
-        back = AnalyticMetric(Input=back, MetricName=args.metric, Complexity=args.complexity)
-    conformity = MetricConformity(Input=back, Metric=["POINTS", "metric"])
-    conformity.PrintReport = 0
-    report, valid = pa.conformity_report(conformity)
+    report, valid = pa.merged_report(args.output, args.metric, args.complexity)
     if rank == 0:
         print(report, end="")
     if not valid:

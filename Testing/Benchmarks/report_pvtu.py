@@ -11,7 +11,6 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 import paraadapt_common as pa  # noqa: E402
-from paraview.simple import *  # noqa: E402,F401,F403
 
 if len(sys.argv) != 5:
     pa.die(__doc__)
@@ -19,11 +18,7 @@ plugin, path, metric, complexity = sys.argv[1], sys.argv[2], sys.argv[3], float(
 pa.load_plugin(plugin, globals())
 if not os.path.exists(path):
     pa.die("'%s' does not exist" % path)
-back = CleantoGrid(Input=OpenDataFile(path))
-back = AnalyticMetric(Input=back, MetricName=metric, Complexity=complexity)
-conformity = MetricConformity(Input=back, Metric=["POINTS", "metric"])
-conformity.PrintReport = 0
-report, valid = pa.conformity_report(conformity)
+report, valid = pa.merged_report(path, metric, complexity)
 print(report, end="")
 if not valid:
     pa.die("the mesh is not valid (see the validity line above)")
