@@ -80,13 +80,21 @@ if not valid:
 if tets < 10000:
     pa.die("the adapted mesh has only %d cells: nothing was refined" % tets)
 
-# The adapted .pvtu as the input of a report (--levels 0): its pieces (several
-# under MPI) are one valid mesh, not pieces with uncovered seams.
+# An output of several pieces (two parts per rank) as the input of a report
+# (--levels 0): one valid mesh, not pieces with uncovered seams.
+pieced = os.path.join(out_dir, "pieced.pvtu")
+sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", mesh_file, "--metric", "cube-linear",
+            "--complexity", "4000", "--output", pieced, "--min-tets-per-part", "2000", "--threads", "2",
+            "--no-report"]
+paraadapt_main.main()
+written = [f for f in os.listdir(os.path.join(out_dir, "pieced")) if f.endswith(".vtu")]
+if len(written) < 2:
+    pa.die("expected an output of several pieces, found %s" % written)
 reported = os.path.join(out_dir, "reported.pvtu")
-sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", adapted, "--metric", "cube-linear",
+sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", pieced, "--metric", "cube-linear",
             "--complexity", "4000", "--output", reported, "--levels", "0"]
 paraadapt_main.main()
-print("the adapted .pvtu reported valid with --levels 0")
+print("an output of %d pieces reported valid with --levels 0" % len(written))
 
 # The same file must not be overwritten without --overwrite.
 sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", mesh_file, "--output", output]
