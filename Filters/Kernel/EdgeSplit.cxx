@@ -173,9 +173,28 @@ bool BisectShell(RemeshState& state, Index a, Index b, Index t, const Point3& p,
   // The per-point arrays must hold q before Apply records its tets.
   state.NotePoint(
     q, !onSurface ? PointKind::Interior : ridge ? PointKind::Ridge : PointKind::Surface, hint);
-  const bool applied = valid && state.Apply(change);
+  // Like a Delaunay ball (GoodBall): no new tet below the shell's worst
+  // unless still above insertionQuality, so that repeated bisections of one
+  // neighbourhood cannot drive its tets flat.
+  bool good = valid;
+  if (valid)
+  {
+    double oldWorst = 8.0;
+    for (const Index s : shell)
+      oldWorst = std::min(oldWorst, state.TetQualityCubed(s));
+    const double least = state.Options.insertionQuality;
+    const double floor = std::min(oldWorst, least * least * least);
+    for (const auto& w : change.newTets)
+      if (state.QualityCubed(w[0], w[1], w[2], w[3]) < floor)
+      {
+        good = false;
+        break;
+      }
+  }
+  const bool applied = good && state.Apply(change);
   if (!applied && state.Options.verbosity >= 3 && state.Options.log)
-    *state.Options.log << "surface split refused: " << (valid ? "topology" : "orientation") << "\n";
+    *state.Options.log << "surface split refused: "
+                       << (!valid ? "orientation" : !good ? "quality" : "topology") << "\n";
   if (!applied)
   {
     mesh.coords.resize(3 * std::size_t(q));

@@ -48,8 +48,8 @@ struct RemeshOptions
   /// Largest Delaunay cavity (tets): the growth stops there, the cavity is
   /// still corrected; keeps each insertion's work bounded.
   int maxCavityTets = 64;
-  /// An insertion may make tets worse than this only if the cavity it
-  /// replaces had worse ones already.
+  /// An insertion (a Delaunay ball or a bisected shell) may make tets worse
+  /// than this only if the cavity it replaces had worse ones already.
   double insertionQuality = 0.2;
   /// Volume insertion by the anisotropic Delaunay cavity (seed paper eq. 2);
   /// false bisects the edge's shell, as on the surface.

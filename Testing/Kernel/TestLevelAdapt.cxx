@@ -2,6 +2,7 @@
 // next interfaces with the cavity correction, and the whole loop, whose
 // finished pieces, stitched by coordinates (not by the ids under test), must
 // be one valid conforming mesh of the cube.
+#include "AnalyticMetric.h"
 #include "ConformityReport.h"
 #include "Interface.h"
 #include "KernelTestUtilities.h"
@@ -276,6 +277,38 @@ TEST(LevelAdapt, PiecesFormOneConformingMeshOfTheCube)
     for (int k = 0; k < 3; ++k)
       ASSERT_EQ(all.PointPtr(all.Triangle(s)[k])[axis], (all.triRefs[s] - 1) % 2);
   }
+}
+
+TEST(LevelAdapt, FrozenCutsLeaveNoDegenerateEdgeInAStrongAnisotropicStep)
+{
+  // One step from the 162-tet cube to cube-linear's layer at a complexity of
+  // 20 000: beside the frozen cuts, surface bisections and collapses that
+  // could each make a bad ball a little worse went on until two surface
+  // points stood 1e-14 apart (shortest edge 0.00 in the metric, quality 0).
+  TetMesh mesh = MakeCubeMesh(3);
+  const double scale = ComplexityScaleFactor(AnalyticMetricKind::CubeLinear, 20000.0);
+  SetAnalyticMetric(mesh, AnalyticMetricKind::CubeLinear, scale);
+  LevelAdaptOptions options;
+  options.parts = 2;
+  options.threads = 2;
+  options.minTetsPerPart = 1000.0;
+  std::vector<TetMesh> pieces;
+  std::mutex mutex;
+  const LevelAdaptResult result = AdaptInLevels(mesh, options,
+    [&](TetMesh& piece, int, int)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      pieces.push_back(std::move(piece));
+      return true;
+    });
+  ASSERT_TRUE(result.ok) << result.error;
+  TetMesh all = StitchByCoordinates(pieces);
+  SetAnalyticMetric(all, AnalyticMetricKind::CubeLinear, scale);
+  const ConformityReport r = EvaluateConformity(all, nullptr, nullptr);
+  EXPECT_TRUE(r.IsValid()) << r.Format();
+  // The serial remesher's shortest edge on this step is 0.55.
+  EXPECT_GT(r.lengthMin, 0.3) << r.Format();
+  EXPECT_GT(r.qualityMin, 0.001) << r.Format();
 }
 
 TEST(LevelAdapt, ThreadsDoNotChangeTheMesh)
