@@ -134,13 +134,13 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
     oldWorst = std::min(oldWorst, state.TetQualityCubed(t));
     change.oldTets.push_back(t);
   }
-  // Short edge: never below the old worst unless still good (the ratio of the
-  // old worst, or of collapseQuality); bad tet: strictly better than before.
+  // Short edge: never below the old worst unless still above ratio *
+  // collapseQuality; bad tet: strictly better than before.
   double bar = oldWorst;
   if (goal == CollapseGoal::ShortEdge)
   {
     const double good = state.Options.collapseQuality, ratio = state.Options.collapseQualityRatio;
-    bar = std::min(oldWorst, good * good * good) * ratio * ratio * ratio;
+    bar = std::min(oldWorst, good * good * good * ratio * ratio * ratio);
   }
   for (const Index t : ball)
   {

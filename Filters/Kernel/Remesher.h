@@ -54,8 +54,10 @@ struct RemeshOptions
   /// Volume insertion by the anisotropic Delaunay cavity (seed paper eq. 2);
   /// false bisects the edge's shell, as on the surface.
   bool delaunayInsertion = true;
-  /// A collapse may not leave its ball worse than ratio * min(old worst,
-  /// collapseQuality).
+  /// A collapse may not leave its ball worse than min(old worst, ratio *
+  /// collapseQuality): a good ball may get somewhat worse, a poor one never
+  /// (with ratio * old worst, repeated collapses halved a bad ball's worst
+  /// quality each time, down to flat tets beside the frozen cuts).
   double collapseQuality = 0.4;
   double collapseQualityRatio = 0.5;
   /// A short-edge collapse may make new edges up to this length (or up to the
