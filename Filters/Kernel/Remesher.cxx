@@ -127,7 +127,9 @@ std::string FormatPassCounts(const RemeshPassCounts& c)
   std::ostringstream line;
   line << "pass " << c.pass << ": " << c.splits << " splits, " << c.surfaceSplits
        << " surface splits, " << c.collapses << " collapses, " << c.swaps << " swaps, " << c.moves
-       << " moves, " << c.refused << " refused, " << c.tets << " tets, " << c.seconds << " s";
+       << " moves, " << c.refused << " refused, " << c.tets << " tets, " << c.seconds
+       << " s (split " << c.splitSeconds << ", collapse " << c.collapseSeconds << ", swap "
+       << c.swapSeconds << ", smooth " << c.smoothSeconds << ")";
   return line.str();
 }
 
@@ -185,17 +187,30 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
     state.PruneRefused();
     state.Counts = RemeshPassCounts();
     state.Counts.pass = pass;
+    RemeshPassCounts& counts = state.Counts;
+    Clock::time_point step = Clock::now();
+    const auto lap = [&step](double& seconds)
+    {
+      const Clock::time_point now = Clock::now();
+      seconds += std::chrono::duration<double>(now - step).count();
+      step = now;
+    };
     for (int sweep = 0; options.insert && sweep < options.splitSweeps; ++sweep)
       if (SplitLongEdges(state) == 0)
         break;
+    lap(counts.splitSeconds);
     if (options.collapse)
       CollapseShortEdges(state);
+    lap(counts.collapseSeconds);
     if (options.swap)
       SwapEdgesAndFaces(state, options.swapQuality);
+    lap(counts.swapSeconds);
     if (options.collapse && options.badQuality > 0.0)
       CollapseBadTets(state, options.badQuality);
+    lap(counts.collapseSeconds);
     if (options.smooth)
       SmoothPoints(state);
+    lap(counts.smoothSeconds);
     state.Counts.tets = mesh.NumberOfTets();
     state.Counts.seconds = Since(passStart);
     result.passes.push_back(state.Counts);

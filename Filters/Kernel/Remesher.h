@@ -91,6 +91,8 @@ struct RemeshPassCounts
   std::int64_t refused = 0; // operations tried and refused (validity or quality)
   Index tets = 0;           // live tets after the pass
   double seconds = 0.0;
+  /// Of which each sweep (the bad-tet collapse counts with collapses).
+  double splitSeconds = 0.0, collapseSeconds = 0.0, swapSeconds = 0.0, smoothSeconds = 0.0;
 };
 
 struct RemeshResult
