@@ -86,6 +86,14 @@ TEST(Remesher, UniformMetricGivesUnitEdgesAndKeepsTheCube)
   EXPECT_EQ(corners, 8);
   ASSERT_FALSE(result.passes.empty());
   EXPECT_GT(result.passes.front().splits + result.passes.front().surfaceSplits, 0);
+  // Each pass's sweeps account for its time (renumbering aside), none negative.
+  for (const RemeshPassCounts& c : result.passes)
+  {
+    const double sweeps = c.splitSeconds + c.collapseSeconds + c.swapSeconds + c.smoothSeconds;
+    EXPECT_GE(std::min({ c.splitSeconds, c.collapseSeconds, c.swapSeconds, c.smoothSeconds }), 0.0);
+    EXPECT_GT(c.splitSeconds, 0.0);
+    EXPECT_LE(sweeps, c.seconds) << FormatPassCounts(c);
+  }
 }
 
 TEST(Remesher, AnisotropicMetricStaysValid)
