@@ -18,6 +18,7 @@
 #include "Interface.h"
 #include "MeshFixtures.h"
 #include "Partition.h"
+#include "PartitionBalance.h"
 #include "Work.h"
 
 #ifdef PARAADAPT_HAVE_METIS
@@ -242,6 +243,36 @@ void PrintLevelRow(int level, const Row& r, bool next)
   std::fflush(stdout);
 }
 
+/// Where the time of PartitionTets goes: the cut, the components correction
+/// and the balancing, each timed alone (median of `runs`). The correction runs
+/// here without the seeds the cut hands it inside PartitionTets, so it reads
+/// the mesh once more than there.
+void PrintSteps(const TetMesh& mesh, const std::vector<double>& work, int parts,
+  PartitionMethod method, int runs)
+{
+  std::vector<double> cut, correct, balance;
+  for (int run = 0; run < runs; ++run)
+  {
+    PartitionResult r;
+    auto start = Clock::now();
+    CutTets(mesh, work, parts, method, r);
+    cut.push_back(Elapsed(start));
+    std::vector<int> before, after;
+    start = Clock::now();
+    CorrectComponents(mesh, work.data(), parts, r.part, before, after, nullptr, &r.partWork);
+    correct.push_back(Elapsed(start));
+    start = Clock::now();
+    BalanceParts(mesh, work.data(), parts, r.part, r.partWork, DefaultBalanceTolerance, nullptr);
+    balance.push_back(Elapsed(start));
+  }
+  const auto median = [](std::vector<double>& t) {
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+  };
+  std::printf("      %s apart: cut %.3f s, correction %.3f s, balancing %.3f s\n",
+    PartitionMethodName(method), median(cut), median(correct), median(balance));
+}
+
 /// Levels 1-3 of §2.4: each level's interface feeds the next.
 void RunLevels(int n, int parts, int runs, int metisRuns)
 {
@@ -271,6 +302,7 @@ void RunLevels(int n, int parts, int runs, int metisRuns)
       if (method == chosen)
         chosenPart.swap(part);
     }
+    PrintSteps(mesh, work, parts, chosen, runs);
 #ifdef PARAADAPT_HAVE_METIS
     if (metisRuns > 0)
       PrintLevelRow(level, RunMetis(mesh, work, parts, metisRuns), false);
