@@ -11,6 +11,8 @@
 // close to the metric, like a solver's adaptation loop); then one more
 // adaptation runs both ways. The union is measured in memory (the pieces
 // are kept here only to measure them; the filter streams them to disk).
+// With PARAADAPT_PIECES=1, each finished piece is also measured alone, in
+// the analytic metric and in the metric the remesher interpolated (its own).
 #include "AnalyticMetric.h"
 #include "ConformityReport.h"
 #include "LevelAdapt.h"
@@ -51,6 +53,18 @@ void PrintConformity(
     seconds, mesh.NumberOfTets() / std::max(seconds, 1e-9),
     100.0 * r.lengthUnit / std::max<std::int64_t>(r.edges, 1), r.qualityMin, r.lengthMin,
     r.lengthMax, r.IsValid() ? "valid" : ("INVALID " + r.Format()).c_str());
+}
+
+/// One finished piece alone: in the analytic metric (as the union is judged)
+/// and in its own metric, the one the remesher interpolated and adapted to.
+void PrintPiece(int level, int part, TetMesh piece, AnalyticMetricKind kind, double scale)
+{
+  const ConformityReport own = EvaluateConformity(piece, nullptr, nullptr);
+  SetAnalyticMetric(piece, kind, scale);
+  const ConformityReport r = EvaluateConformity(piece, nullptr, nullptr);
+  std::printf("piece L%d part %-3d %10d %8.2f %8.3f %5.2f-%-5.2f own metric: %8.3f %5.2f-%-5.2f\n",
+    level, part, piece.NumberOfTets(), 100.0 * r.lengthUnit / std::max<std::int64_t>(r.edges, 1),
+    r.qualityMin, r.lengthMin, r.lengthMax, own.qualityMin, own.lengthMin, own.lengthMax);
 }
 } // namespace
 
@@ -120,13 +134,15 @@ int main(int argc, char** argv)
   }
 
   std::vector<TetMesh> pieces;
+  std::vector<std::pair<int, int>> pieceLevelPart;
   std::mutex mutex;
   const auto start = std::chrono::steady_clock::now();
   const LevelAdaptResult result = AdaptInLevels(mesh, options,
-    [&](TetMesh& piece, int, int)
+    [&](TetMesh& piece, int level, int part)
     {
       std::lock_guard<std::mutex> lock(mutex);
       pieces.push_back(std::move(piece));
+      pieceLevelPart.emplace_back(level, part);
       return true;
     });
   const double seconds = Seconds(start);
@@ -136,6 +152,10 @@ int main(int argc, char** argv)
     return 1;
   }
   const double peak = PeakMB();
+  const char* perPiece = std::getenv("PARAADAPT_PIECES");
+  if (perPiece && std::atoi(perPiece) != 0)
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+      PrintPiece(pieceLevelPart[k].first, pieceLevelPart[k].second, pieces[k], kind, scale);
   PrintConformity("levels", MergeByGlobalId(pieces), seconds, kind, scale);
 
   std::printf("\n%5s %6s %8s %12s %12s %12s %9s %9s %6s %10s %10s\n", "level", "% done", "parts",
