@@ -169,7 +169,9 @@ void MarkRankCuts(TetMesh& mesh, vtkMultiProcessController* c)
 }
 
 /// Writes a finished piece (its surface triangles, not the constrained ones)
-/// in inline binary with zlib (appended data trips Debian 12's expat).
+/// in inline binary with zlib (appended data trips Debian 12's expat), at
+/// zlib's fastest level: a piece of the main job wrote in 0.31 s instead of
+/// 0.48 s at VTK's default level 5, for a file 4.7 % larger (Benchmarks.md).
 bool WritePiece(TetMesh& piece, const std::string& path, std::string& error)
 {
   for (Index s = 0; s < piece.TriangleCapacity(); ++s)
@@ -182,6 +184,7 @@ bool WritePiece(TetMesh& piece, const std::string& path, std::string& error)
   writer->SetFileName(path.c_str());
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(1);
   if (writer->Write() != 1 || writer->GetErrorCode() != 0)
   {
     error = "cannot write " + path;
