@@ -296,7 +296,13 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {
-    if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) || state.TetQuality(t) >= qualityBelow ||
+    if (!mesh.IsTetAlive(t))
+      continue;
+    // A tet below badQuality is a candidate even where nothing was touched
+    // lately: a move next to it may have opened a swap (the memo, exact on
+    // the points' changes, keeps it from being solved again for nothing).
+    const double q = state.TetQuality(t);
+    if (q >= qualityBelow || (q >= state.Options.badQuality && !state.TetIsActive(t)) ||
       state.SwapKnownRefused(t))
       continue;
     bool done = false;

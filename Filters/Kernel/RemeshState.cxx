@@ -501,10 +501,7 @@ void RemeshState::NoteMoved(
   for (const Index t : ball)
     this->TetChanged(t);
   for (const Index y : neighbours)
-  {
     this->PointChange[y] = this->ChangeCount;
-    this->Touch(y);
-  }
   this->PointChange[p] = this->ChangeCount;
   this->Touch(p);
 }

@@ -112,7 +112,11 @@ public:
   /// is never written is not resident.
   void Reserve(std::size_t tets, std::size_t points);
   /// After p moved (its ball and neighbours given): the ball's qualities are
-  /// unknown again, and p and its neighbours count as changed and touched.
+  /// unknown again, p and its neighbours count as changed (for the memos),
+  /// and p alone as touched: its ball, the only tets whose shape changed, is
+  /// what the next sweeps visit. Touching the neighbours too kept the whole
+  /// mesh active while the smoothing polished it, so late passes cost as much
+  /// as the first (cube-linear x6 1.3x faster without; Benchmarks.md).
   void NoteMoved(Index p, const std::vector<Index>& ball, const std::vector<Index>& neighbours);
   int Pass = 1;
   RemeshPassCounts Counts;
