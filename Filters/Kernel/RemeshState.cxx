@@ -500,8 +500,14 @@ void RemeshState::NoteMoved(
   ++this->ChangeCount;
   for (const Index t : ball)
     this->TetChanged(t);
+  const RemeshPassCounts& c = this->Counts;
+  const bool busy = 1000 * (c.splits + c.surfaceSplits + c.collapses) > c.tetsAtStart;
   for (const Index y : neighbours)
+  {
     this->PointChange[y] = this->ChangeCount;
+    if (busy)
+      this->Touch(y);
+  }
   this->PointChange[p] = this->ChangeCount;
   this->Touch(p);
 }

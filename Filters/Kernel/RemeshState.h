@@ -113,10 +113,13 @@ public:
   void Reserve(std::size_t tets, std::size_t points);
   /// After p moved (its ball and neighbours given): the ball's qualities are
   /// unknown again, p and its neighbours count as changed (for the memos),
-  /// and p alone as touched: its ball, the only tets whose shape changed, is
-  /// what the next sweeps visit. Touching the neighbours too kept the whole
-  /// mesh active while the smoothing polished it, so late passes cost as much
-  /// as the first (cube-linear x6 1.3x faster without; Benchmarks.md).
+  /// and p is touched, so that the next sweeps visit its ball. The neighbours
+  /// are touched too only while the pass is still busy (its splits and
+  /// collapses over 1/1000 of the tets): touching them after every move kept
+  /// the whole mesh active while the smoothing polished an adapted mesh, and
+  /// the late passes of a re-adaptation cost as much as the first (cube-linear
+  /// x6 1.25x faster without; while the topology still changes, the 2-ring
+  /// keeps the sweeps repairing around the moves; Benchmarks.md).
   void NoteMoved(Index p, const std::vector<Index>& ball, const std::vector<Index>& neighbours);
   int Pass = 1;
   RemeshPassCounts Counts;

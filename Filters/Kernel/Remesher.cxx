@@ -187,6 +187,7 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
     state.PruneRefused();
     state.Counts = RemeshPassCounts();
     state.Counts.pass = pass;
+    state.Counts.tetsAtStart = mesh.NumberOfTets();
     RemeshPassCounts& counts = state.Counts;
     Clock::time_point step = Clock::now();
     const auto lap = [&step](double& seconds)

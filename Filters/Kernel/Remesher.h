@@ -83,6 +83,7 @@ struct RemeshOptions
 struct RemeshPassCounts
 {
   int pass = 0;
+  std::int64_t tetsAtStart = 0;   // live tets when the pass began
   std::int64_t splits = 0;        // volume insertions on long edges
   std::int64_t surfaceSplits = 0; // splits of surface (and ridge) edges
   std::int64_t collapses = 0;
