@@ -170,8 +170,9 @@ void MarkRankCuts(TetMesh& mesh, vtkMultiProcessController* c)
 
 /// Writes a finished piece (its surface triangles, not the constrained ones)
 /// in inline binary with zlib (appended data trips Debian 12's expat), at
-/// zlib's fastest level: a piece of the main job wrote in 0.31 s instead of
-/// 0.48 s at VTK's default level 5, for a file 4.7 % larger (Benchmarks.md).
+/// zlib's fastest level: a 725 k-tet piece writes in 0.54 s instead of 0.94 s
+/// at VTK's default level 5, for a file 4.6 % larger (Benchmarks.md, "Writing
+/// the pieces").
 bool WritePiece(TetMesh& piece, const std::string& path, std::string& error)
 {
   for (Index s = 0; s < piece.TriangleCapacity(); ++s)
