@@ -225,7 +225,8 @@ std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow)
     // A tet with a point on a cut goes to the next level, which remeshes it
     // without the cut: collapsing it here only undoes the splits beside the
     // frozen faces, which then come again, pass after pass (the churn of a
-    // part whose cut crosses a fine layer of the metric).
+    // part whose cut crosses a fine layer of the metric). Not even in the
+    // first pass, which still splits it (LeftToNextLevel).
     const Index* v = mesh.Tet(t);
     if (state.IsOnCut(v[0]) || state.IsOnCut(v[1]) || state.IsOnCut(v[2]) || state.IsOnCut(v[3]))
       continue;
@@ -260,7 +261,7 @@ std::int64_t CollapseShortEdges(RemeshState& state)
   for (Index t = 0; t < capacity; ++t)
   {
     if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) ||
-      state.TetLengthsKnown(t, RemeshState::NoShortEdge))
+      state.TetLengthsKnown(t, RemeshState::NoShortEdge) || state.LeftToNextLevel(t))
       continue;
     const Index* v = mesh.Tet(t);
     double shortest = limit;

@@ -26,6 +26,7 @@ void RemeshState::Start()
   const Index np = mesh.NumberOfPoints();
   this->FrozenEdges.Clear();
   this->OnCut.assign(np, 0);
+  this->AnyCut = false;
   for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
   {
     if (!mesh.IsTriangleAlive(s) || !IsConstrainedRef(mesh.triRefs[s]))
@@ -36,6 +37,7 @@ void RemeshState::Start()
       this->FrozenEdges.Set(v[k], v[(k + 1) % 3], 1);
       this->OnCut[v[k]] = this->OnCut[v[k]] || mesh.triRefs[s] == CutFaceRef;
     }
+    this->AnyCut = this->AnyCut || mesh.triRefs[s] == CutFaceRef;
   }
   this->BackgroundHint.resize(np);
   this->TouchedPass.assign(np, 0);

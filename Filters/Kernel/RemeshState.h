@@ -100,6 +100,24 @@ public:
   {
     return static_cast<std::size_t>(p) < this->OnCut.size() && this->OnCut[p] != 0;
   }
+  /// Whether tet t, from the second pass on, has a point on a cut: it is
+  /// then part of the next level's interface (NextInterfaceTets), which
+  /// remeshes it without the cut, so the sweeps leave it alone. Work done on
+  /// it here is done again there, and beside frozen faces crossing a fine
+  /// layer of the metric it was the costliest work of a part: splits,
+  /// collapses and swaps that came back every pass. The first pass still
+  /// refines it, so that the interface is the cut's ball in a mesh of about
+  /// the right size: left alone from the start, a coarse input cut into parts
+  /// handed most of its volume to the next level unrefined.
+  bool LeftToNextLevel(Index t) const
+  {
+    if (!this->AnyCut || this->Pass < 2)
+      return false;
+    const Index* v = this->Mesh.Tet(t);
+    return this->IsOnCut(v[0]) || this->IsOnCut(v[1]) || this->IsOnCut(v[2]) ||
+      this->IsOnCut(v[3]);
+  }
+  bool AnyCut = false; // some point is on a cut (Start)
   /// Renumbers the points along the Hilbert curve (dropping the removed ones)
   /// and the tets by their smallest vertex, carrying every per-point and
   /// per-tet array and memo along: the sweeps run in index order, and on a

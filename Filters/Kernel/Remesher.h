@@ -112,7 +112,10 @@ struct RemeshResult
  * the background field: new and moved points take the log-Euclidean
  * interpolation of the input metric. Triangles with a negative ref
  * (ConstrainedFaceRef, CutFaceRef) are constrained: their points, edges and
- * faces never change. Boundary faces without a triangle get one (ref 0) first,
+ * faces never change; from the second pass on, the split, collapse and swap
+ * sweeps also leave the tets with a point on a CutFaceRef triangle (the next
+ * level's interface, remeshed there) alone, but for swaps of tets below
+ * badQuality. Boundary faces without a triangle get one (ref 0) first,
  * so the boundary is always explicit. Point global ids, if any, are kept for
  * the input points and set to -1 for new ones. The output is compacted (no
  * holes), with adjacency.

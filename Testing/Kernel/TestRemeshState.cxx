@@ -217,3 +217,54 @@ TEST(RemeshState, OnCutMarksThePointsOfCutTrianglesBeforeAndAfterRenumbering)
   check("after Renumber");
   EXPECT_FALSE(state.IsOnCut(mesh.NumberOfPoints())) << "a point added later";
 }
+
+TEST(RemeshState, TetsWithAPointOnACutAreLeftToTheNextLevelFromTheSecondPass)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  paraadapt_test::SetUniformMetric(mesh, 0.25);
+  ASSERT_EQ(mesh.BuildAdjacency(), 0);
+  mesh.AddMissingBoundaryTriangles(1);
+  // The face z = 1 a cut of the parallel loop, x = 0 constrained for good.
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+  {
+    const Index* v = mesh.Triangle(s);
+    bool z1 = true, x0 = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      z1 = z1 && mesh.Point(v[k])[2] == 1.0;
+      x0 = x0 && mesh.Point(v[k])[0] == 0.0;
+    }
+    if (z1)
+      mesh.triRefs[s] = CutFaceRef;
+    else if (x0)
+      mesh.triRefs[s] = ConstrainedFaceRef;
+  }
+  RemeshOptions options;
+  RemeshState state(mesh, options);
+  state.Start();
+  std::size_t left = 0, kept = 0;
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+  {
+    const Index* v = mesh.Tet(t);
+    bool touchesCut = false;
+    for (int k = 0; k < 4; ++k)
+      touchesCut = touchesCut || mesh.Point(v[k])[2] == 1.0;
+    state.Pass = 1; // the first pass still refines around the cut
+    EXPECT_FALSE(state.LeftToNextLevel(t)) << "tet " << t;
+    state.Pass = 2;
+    EXPECT_EQ(state.LeftToNextLevel(t), touchesCut) << "tet " << t;
+    (touchesCut ? left : kept) += 1;
+  }
+  EXPECT_GT(left, 0u);
+  EXPECT_GT(kept, 0u);
+
+  // Faces constrained for good are not cuts: nothing there goes anywhere.
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.triRefs[s] == CutFaceRef)
+      mesh.triRefs[s] = ConstrainedFaceRef;
+  RemeshState uncut(mesh, options);
+  uncut.Start();
+  uncut.Pass = 5;
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    EXPECT_FALSE(uncut.LeftToNextLevel(t)) << "tet " << t;
+}
