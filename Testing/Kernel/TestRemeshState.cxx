@@ -37,6 +37,31 @@ std::set<std::array<Coords, 4>> TetsByCoordinates(const TetMesh& mesh)
   return out;
 }
 
+/// A 3^3 cube with its boundary triangles: the face z = 1 a cut of the
+/// parallel loop, x = 0 constrained for good, the rest ordinary surface.
+TetMesh CubeWithACut()
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  paraadapt_test::SetUniformMetric(mesh, 0.25);
+  mesh.BuildAdjacency();
+  mesh.AddMissingBoundaryTriangles(1);
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+  {
+    const Index* v = mesh.Triangle(s);
+    bool z1 = true, x0 = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      z1 = z1 && mesh.Point(v[k])[2] == 1.0;
+      x0 = x0 && mesh.Point(v[k])[0] == 0.0;
+    }
+    if (z1)
+      mesh.triRefs[s] = CutFaceRef;
+    else if (x0)
+      mesh.triRefs[s] = ConstrainedFaceRef;
+  }
+  return mesh;
+}
+
 std::map<Coords, Index> PointIds(const TetMesh& mesh)
 {
   std::map<Coords, Index> out;
@@ -180,30 +205,12 @@ TEST(RemeshState, FrozenEdgesAreTheConstrainedTrianglesEdgesBeforeAndAfterRenumb
 
 TEST(RemeshState, OnCutMarksThePointsOfCutTrianglesBeforeAndAfterRenumbering)
 {
-  TetMesh mesh = MakeCubeMesh(3);
-  paraadapt_test::SetUniformMetric(mesh, 0.25);
-  ASSERT_EQ(mesh.BuildAdjacency(), 0);
-  mesh.AddMissingBoundaryTriangles(1);
-  // The face z = 1 is a cut of the parallel loop, x = 0 constrained for good.
+  TetMesh mesh = CubeWithACut();
   std::set<Coords> onCut;
   for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
-  {
-    const Index* v = mesh.Triangle(s);
-    bool z1 = true, x0 = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      z1 = z1 && mesh.Point(v[k])[2] == 1.0;
-      x0 = x0 && mesh.Point(v[k])[0] == 0.0;
-    }
-    if (z1)
-    {
-      mesh.triRefs[s] = CutFaceRef;
+    if (mesh.triRefs[s] == CutFaceRef)
       for (int k = 0; k < 3; ++k)
-        onCut.insert(mesh.Point(v[k]));
-    }
-    else if (x0)
-      mesh.triRefs[s] = ConstrainedFaceRef;
-  }
+        onCut.insert(mesh.Point(mesh.Triangle(s)[k]));
   ASSERT_EQ(onCut.size(), 16u);
   RemeshOptions options;
   RemeshState state(mesh, options);
@@ -220,25 +227,7 @@ TEST(RemeshState, OnCutMarksThePointsOfCutTrianglesBeforeAndAfterRenumbering)
 
 TEST(RemeshState, TetsWithAPointOnACutAreLeftToTheNextLevelFromTheSecondPass)
 {
-  TetMesh mesh = MakeCubeMesh(3);
-  paraadapt_test::SetUniformMetric(mesh, 0.25);
-  ASSERT_EQ(mesh.BuildAdjacency(), 0);
-  mesh.AddMissingBoundaryTriangles(1);
-  // The face z = 1 a cut of the parallel loop, x = 0 constrained for good.
-  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
-  {
-    const Index* v = mesh.Triangle(s);
-    bool z1 = true, x0 = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      z1 = z1 && mesh.Point(v[k])[2] == 1.0;
-      x0 = x0 && mesh.Point(v[k])[0] == 0.0;
-    }
-    if (z1)
-      mesh.triRefs[s] = CutFaceRef;
-    else if (x0)
-      mesh.triRefs[s] = ConstrainedFaceRef;
-  }
+  TetMesh mesh = CubeWithACut();
   RemeshOptions options;
   RemeshState state(mesh, options);
   state.Start();
