@@ -6,6 +6,7 @@ server.
     pvpython TestPvserverAdapt.py <plugin> <mesh> <out dir> <mpiexec> [mpiexec flags...]
 """
 import os
+import random
 import shutil
 import socket
 import subprocess
@@ -22,19 +23,69 @@ if os.path.isdir(out_dir):
 os.makedirs(out_dir)
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("localhost", 0))
-        return s.getsockname()[1]
+def free_port(rng):
+    """A port free now, below the ephemeral range: Open MPI's own sockets (the
+    2-rank tests that ctest runs beside this one) take ephemeral ports, and one
+    of them once took the port between this check and pvserver's bind."""
+    while True:
+        port = rng.randrange(20000, 30000)
+        with socket.socket() as s:
+            try:
+                s.bind(("localhost", port))
+            except OSError:
+                continue
+        return port
 
 
-port = free_port()
-server_log = open(os.path.join(out_dir, "pvserver.log"), "w")
 # pvpython is an MPI singleton itself: its Open MPI variables would confuse
 # the server's mpiexec.
 env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
-server = subprocess.Popen([mpiexec] + mpi_flags + ["-n", "2", "pvserver", "--server-port=%d" % port],
-                          stdout=server_log, stderr=subprocess.STDOUT, env=env)
+log_path = os.path.join(out_dir, "pvserver.log")
+BIND_FAILED = ("Address already in use", "Failed to set up server socket")
+
+
+def log_text():
+    with open(log_path) as f:
+        return f.read()
+
+
+def stop(server):
+    server.terminate()
+    try:
+        server.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        server.kill()
+        server.wait()
+
+
+def start_server(rng):
+    """mpiexec -n 2 pvserver listening on a port of its own: a server that could
+    not bind its port (taken since free_port) is stopped and started again on
+    another, since connecting there would reach whatever took it and wait for
+    ever. Returns the server and its port."""
+    for attempt in range(5):
+        port = free_port(rng)
+        with open(log_path, "w") as log:
+            server = subprocess.Popen([mpiexec] + mpi_flags + ["-n", "2", "pvserver",
+                                      "--server-port=%d" % port],
+                                      stdout=log, stderr=subprocess.STDOUT, env=env)
+        # "Accepting connection(s)" follows a successful bind only.
+        deadline = time.time() + 60
+        text = ""
+        while time.time() < deadline and server.poll() is None and \
+                "Accepting connection" not in text and not any(m in text for m in BIND_FAILED):
+            time.sleep(0.2)
+            text = log_text()
+        if server.poll() is None and "Accepting connection" in text and \
+                not any(m in text for m in BIND_FAILED):
+            return server, port
+        print("pvserver did not listen on port %d (attempt %d): %s" % (port, attempt + 1,
+              text.strip().splitlines()[-1:] if text.strip() else "no output"))
+        stop(server)
+    raise SystemExit("pvserver could not listen on a port (see %s)" % log_path)
+
+
+server, port = start_server(random.Random(os.getpid()))
 failures = []
 try:
     from paraview import servermanager
@@ -45,7 +96,7 @@ try:
     connection = None
     while connection is None:
         if server.poll() is not None:
-            raise SystemExit("pvserver exited early (see %s)" % server_log.name)
+            raise SystemExit("pvserver exited early (see %s)" % log_path)
         try:
             connection = Connect("localhost", port)
         except Exception:
@@ -89,12 +140,7 @@ try:
             failures.append("the .pvtu read back is not valid")
     Disconnect()
 finally:
-    server.terminate()
-    try:
-        server.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        server.kill()
-    server_log.close()
+    stop(server)
 
 if failures:
     sys.stderr.write("error: %s\n" % "\n".join(failures))
