@@ -227,9 +227,9 @@ std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow)
     // frozen faces, which then come again, pass after pass (the churn of a
     // part whose cut crosses a fine layer of the metric). Not even in the
     // first pass, which still splits it (LeftToNextLevel).
-    const Index* v = mesh.Tet(t);
-    if (state.IsOnCut(v[0]) || state.IsOnCut(v[1]) || state.IsOnCut(v[2]) || state.IsOnCut(v[3]))
+    if (state.TouchesCut(t))
       continue;
+    const Index* v = mesh.Tet(t);
     // Shortest edges first: removing their point changes the least.
     std::pair<double, int> edges[6];
     for (int e = 0; e < 6; ++e)
@@ -261,7 +261,7 @@ std::int64_t CollapseShortEdges(RemeshState& state)
   for (Index t = 0; t < capacity; ++t)
   {
     if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) ||
-      state.TetLengthsKnown(t, RemeshState::NoShortEdge) || state.LeftToNextLevel(t))
+      state.TetLengthsKnown(t, RemeshState::NoShortEdge))
       continue;
     const Index* v = mesh.Tet(t);
     double shortest = limit;

@@ -281,7 +281,7 @@ std::int64_t SplitLongEdges(RemeshState& state)
   for (Index t = 0; t < capacity; ++t)
   {
     if (!mesh.IsTetAlive(t) || !state.TetIsActive(t) ||
-      state.TetLengthsKnown(t, RemeshState::NoLongEdge) || state.LeftToNextLevel(t))
+      state.TetLengthsKnown(t, RemeshState::NoLongEdge))
       continue;
     const Index* v = mesh.Tet(t);
     std::pair<double, int> candidates[6];

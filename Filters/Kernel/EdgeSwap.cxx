@@ -302,11 +302,10 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
     // lately: a move next to it may have opened a swap (the memo, exact on
     // the points' changes, keeps it from being solved again for nothing).
     const double q = state.TetQuality(t);
-    // A tet left to the next level is swapped only when it is that bad: its
+    // So is a tet left to the next level (TetIsActive is false there): its
     // shells reach the finished tets beside it (leaving those too gave the
     // 1.5 M-tet loop a slower slowest part and edges up to 2.15 against 1.99).
-    if (q >= qualityBelow ||
-      (q >= state.Options.badQuality && (!state.TetIsActive(t) || state.LeftToNextLevel(t))) ||
+    if (q >= qualityBelow || (q >= state.Options.badQuality && !state.TetIsActive(t)) ||
       state.SwapKnownRefused(t))
       continue;
     bool done = false;

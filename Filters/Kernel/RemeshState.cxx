@@ -225,8 +225,9 @@ bool RemeshState::Positive(Index a, Index b, Index c, Index d) const
 bool RemeshState::TetIsActive(Index t) const
 {
   const Index* v = this->Mesh.Tet(t);
-  return this->IsActive(v[0]) || this->IsActive(v[1]) || this->IsActive(v[2]) ||
-    this->IsActive(v[3]);
+  return (this->IsActive(v[0]) || this->IsActive(v[1]) || this->IsActive(v[2]) ||
+           this->IsActive(v[3])) &&
+    !this->LeftToNextLevel(t);
 }
 
 bool RemeshState::Ball(Index p, std::vector<Index>& tets, std::size_t limit)

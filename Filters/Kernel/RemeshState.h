@@ -109,15 +109,16 @@ public:
   /// refines it, so that the interface is the cut's ball in a mesh of about
   /// the right size: left alone from the start, a coarse input cut into parts
   /// handed most of its volume to the next level unrefined.
-  bool LeftToNextLevel(Index t) const
+  bool LeftToNextLevel(Index t) const { return this->Pass >= 2 && this->TouchesCut(t); }
+  /// Whether tet t has a point on a cut, in any pass.
+  bool TouchesCut(Index t) const
   {
-    if (!this->AnyCut || this->Pass < 2)
+    if (!this->AnyCut)
       return false;
     const Index* v = this->Mesh.Tet(t);
     return this->IsOnCut(v[0]) || this->IsOnCut(v[1]) || this->IsOnCut(v[2]) ||
       this->IsOnCut(v[3]);
   }
-  bool AnyCut = false; // some point is on a cut (Start)
   /// Renumbers the points along the Hilbert curve (dropping the removed ones)
   /// and the tets by their smallest vertex, carrying every per-point and
   /// per-tet array and memo along: the sweeps run in index order, and on a
@@ -205,6 +206,8 @@ public:
   }
   Index TriangleOn(Index a, Index b, Index c) { return this->Cavity.Triangles().Find(a, b, c); }
   bool IsActive(Index p) const { return this->TouchedPass[p] >= this->Pass - 1; }
+  /// Whether the sweeps visit tet t: a point of it was touched in this pass
+  /// or the last one, and it is not left to the next level.
   bool TetIsActive(Index t) const;
 
   /// The tets holding p (through faces holding p), from PointTet. False if
@@ -242,6 +245,7 @@ public:
 private:
   /// PointTet from the live tets (at the start, and after Renumber).
   void RebuildPointTets();
+  bool AnyCut = false; // some point is on a cut (Start)
   std::vector<std::uint8_t> TetLengthFlags;
   std::vector<std::int64_t> SwapRefusedTets, SmoothRefused;
   std::vector<std::uint32_t> TetMark;
