@@ -71,16 +71,16 @@ def start_server(rng):
                                       stdout=log, stderr=subprocess.STDOUT, env=env)
         # "Accepting connection(s)" follows a successful bind only.
         deadline = time.time() + 60
-        text = ""
-        while time.time() < deadline and server.poll() is None and \
-                "Accepting connection" not in text and not any(m in text for m in BIND_FAILED):
+        text, listening, failed = "", False, False
+        while time.time() < deadline and server.poll() is None and not (listening or failed):
             time.sleep(0.2)
             text = log_text()
-        if server.poll() is None and "Accepting connection" in text and \
-                not any(m in text for m in BIND_FAILED):
+            listening = "Accepting connection" in text
+            failed = any(m in text for m in BIND_FAILED)
+        if listening and not failed and server.poll() is None:
             return server, port
-        print("pvserver did not listen on port %d (attempt %d): %s" % (port, attempt + 1,
-              text.strip().splitlines()[-1:] if text.strip() else "no output"))
+        last = text.strip().splitlines()[-1] if text.strip() else "no output"
+        print("pvserver did not listen on port %d (attempt %d): %s" % (port, attempt + 1, last))
         stop(server)
     raise SystemExit("pvserver could not listen on a port (see %s)" % log_path)
 
