@@ -42,13 +42,16 @@
       </StringVectorProperty>
       <StringVectorProperty name="Metric" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 metric">
+                            default_values="0;0;0;0;metric" default_values_delimiter=";">
         <ArrayListDomain name="array_list" attribute_type="Tensors" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>The metric point array to write as the solution.</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="WriteSolution" command="SetWriteSolution"
                          number_of_elements="1" default_values="1">

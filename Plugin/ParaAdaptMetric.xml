@@ -26,7 +26,7 @@
       </InputProperty>
       <StringVectorProperty name="Metric" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 metric">
+                            default_values="0;0;0;0;metric" default_values_delimiter=";">
         <ArrayListDomain name="array_list" attribute_type="Tensors" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -36,6 +36,9 @@
           The metric point array: 6 components (XX, YY, ZZ, XY, YZ, XZ), 9 (full tensor)
           or 1 (an isotropic size h, the metric being h^-2 I).
         </Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="PrintReport" command="SetPrintReport"
                          number_of_elements="1" default_values="1">
@@ -117,13 +120,16 @@
       </InputProperty>
       <StringVectorProperty name="Metric" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 metric">
+                            default_values="0;0;0;0;metric" default_values_delimiter=";">
         <ArrayListDomain name="array_list" attribute_type="Tensors" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>The metric point array (6, 9 or 1 components).</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

@@ -27,7 +27,7 @@
       </InputProperty>
       <StringVectorProperty name="Work" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 1 work">
+                            default_values="0;0;0;1;work" default_values_delimiter=";">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array"
                          none_string="None (unit work)">
           <RequiredProperties>
@@ -35,6 +35,11 @@
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>The work cell array (non-negative); none: every tet counts 1.</Documentation>
+        <Hints>
+          <!-- The XML default stands: a filter made in a script before its input has run
+               sees no arrays, and the domain would pick "None" (unit work) instead. -->
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -83,13 +88,16 @@
       </InputProperty>
       <StringVectorProperty name="Partition" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 1 partition">
+                            default_values="0;0;0;1;partition" default_values_delimiter=";">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>The cell array of parts (non-negative integers).</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="GatherInterface" command="SetGatherInterface"
                          number_of_elements="1" default_values="1">

@@ -27,13 +27,16 @@
       </InputProperty>
       <StringVectorProperty name="Metric" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 metric">
+                            default_values="0;0;0;0;metric" default_values_delimiter=";">
         <ArrayListDomain name="array_list" attribute_type="Tensors" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>The metric point array (6, 9 or 1 components).</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="Hmin" command="SetHmin" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>

@@ -23,6 +23,9 @@ mesh = pa.distribute(OpenDataFile(mesh_file))
 metric = AnalyticMetric(Input=mesh, MetricName="cube-linear")
 work = MetricWork(Input=metric, Metric=["POINTS", "metric"])
 parts = 8
+# The script idiom: made before its input has run, with the default work
+# selection. It must use the work array, not unit work.
+default_work = MeshPartition(Input=work, Method="Hilbert", NumberOfParts=parts)
 
 
 def field(data, name):
@@ -71,6 +74,13 @@ for method in ("Hilbert", "BFS", "BFSRestart"):
         failures.append("%s: a cell has no part" % method)
     if method == "Hilbert":
         digest = {"parts": [p for _, p in owners], "part_work": part_work, "faces": faces}
+
+default_name = default_work.GetProperty("Work").GetElement(4)
+default_part_work = field(servermanager.Fetch(default_work), "part_work")
+print("MeshPartition made before its input ran: Work = %r, part work %s"
+      % (default_name, ["%.4g" % w for w in default_part_work]))
+if default_name != "work" or default_part_work != digest["part_work"]:
+    failures.append("the default Work selection (%r) is not the work array" % default_name)
 
 if compare:
     serial = json.load(open(digest_file))
