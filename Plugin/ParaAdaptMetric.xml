@@ -94,6 +94,66 @@
         <ShowInMenu category="Mesh Adaptation"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="SolutionMetric" class="vtkSolutionMetricFilter" label="Solution Metric">
+      <Documentation short_help="A metric from a solution field: the multiscale Lp metric of its Hessian."
+                     long_help="Adds the point array metric that controls the Lp norm of a field's interpolation error.">
+        Adds a 6-component point array named metric (XX, YY, ZZ, XY, YZ, XZ) from a point
+        scalar field u: M = D det(|H|)^(-1/(2p+3)) |H|, H the Hessian of u recovered at
+        every point by a least-squares quadratic fit over its neighbours, |H| with positive
+        eigenvalues, p the Norm, and D the factor that gives the metric the target
+        Complexity (the integral of sqrt(det M), about the number of vertices of the adapted
+        mesh). Sizes are clipped to [Hmin, Hmax] when set, the complexity kept. Under MPI the
+        complexity is that of the whole mesh; points on a piece's boundary are fitted from
+        their side only.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>A tetrahedral mesh with the solution as a point array.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Solution" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0;0;0;0;solution" default_values_delimiter=";">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The solution: a 1-component point array.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Norm" command="SetNorm" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="1"/>
+        <Documentation>
+          p of the Lp norm of the interpolation error that the metric minimises (2: the
+          usual choice; larger values refine discontinuities less and smooth regions more).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Complexity" command="SetComplexity"
+                            number_of_elements="1" default_values="10000">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Target complexity of the whole mesh (integral of sqrt(det M)): about the number of
+          vertices of the adapted mesh, which has 6 to 10 tets per unit.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Hmin" command="SetHmin" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Smallest size (0: no bound).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Hmax" command="SetHmax" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Largest size (0: no bound).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Mesh Adaptation"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="MetricWork" class="vtkMetricWorkFilter" label="Metric Work">
       <Documentation short_help="Remeshing work of every element, from the metric."
                      long_help="Estimates the work the remesher will do on each element (static load balancing).">

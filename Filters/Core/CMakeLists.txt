@@ -10,7 +10,8 @@ set(classes
   vtkMetricWorkFilter
   vtkParaAdaptExchange
   vtkParaAdaptMeshConverter
-  vtkParallelAdaptFilter)
+  vtkParallelAdaptFilter
+  vtkSolutionMetricFilter)
 
 vtk_module_add_module(ParaAdapt::FiltersCore
   CLASSES ${classes})

@@ -6,9 +6,11 @@
 #include "vtkMeditReader.h"
 #include "vtkMeditWriter.h"
 #include "vtkMetricConformityFilter.h"
+#include "vtkSolutionMetricFilter.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
+#include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
@@ -198,4 +200,65 @@ TEST(BadInput, FailedWriteKeepsTheUsersFile)
   writer->Write();
   EXPECT_NE(capture.Errors().find("point 0 has a non-finite coordinate"), std::string::npos);
   EXPECT_EQ(ReadFileText(name), "the user's file\n");
+}
+
+namespace
+{
+/// Runs SolutionMetric on `grid` with the point array `u`; its error text.
+std::string SolutionMetricErrors(vtkUnstructuredGrid* grid, bool* metricOut = nullptr)
+{
+  vtkNew<vtkSolutionMetricFilter> filter;
+  filter->SetController(nullptr);
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  filter->SetInputData(grid);
+  MessageCapture capture(filter);
+  filter->Update();
+  if (metricOut)
+    *metricOut = filter->GetOutput()->GetPointData()->GetArray("metric") != nullptr;
+  return capture.Errors();
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> CubeWithSolution(int n)
+{
+  auto grid = MakeCube(n);
+  vtkNew<vtkDoubleArray> u;
+  u->SetName("u");
+  u->SetNumberOfTuples(grid->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    grid->GetPoint(p, x);
+    u->SetValue(p, x[0] * x[0] + x[1] * x[2]);
+  }
+  grid->GetPointData()->AddArray(u);
+  return grid;
+}
+} // namespace
+
+TEST(BadInput, SolutionMetricNamesANonFiniteValue)
+{
+  auto grid = CubeWithSolution(2);
+  vtkDoubleArray::SafeDownCast(grid->GetPointData()->GetArray("u"))
+    ->SetValue(4, std::numeric_limits<double>::quiet_NaN());
+  bool metric = true;
+  const std::string errors = SolutionMetricErrors(grid, &metric);
+  EXPECT_NE(errors.find("the solution at point 4 is not finite"), std::string::npos) << errors;
+  EXPECT_FALSE(metric);
+}
+
+TEST(BadInput, SolutionMetricNeedsTheSolutionArray)
+{
+  auto grid = MakeCube(2);
+  bool metric = true;
+  const std::string errors = SolutionMetricErrors(grid, &metric);
+  EXPECT_NE(errors.find("no solution point array"), std::string::npos) << errors;
+  EXPECT_FALSE(metric);
+}
+
+TEST(BadInput, SolutionMetricGivesAMetricOnGoodInput)
+{
+  auto grid = CubeWithSolution(3);
+  bool metric = false;
+  EXPECT_EQ(SolutionMetricErrors(grid, &metric), "");
+  EXPECT_TRUE(metric);
 }

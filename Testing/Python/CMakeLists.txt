@@ -48,6 +48,10 @@ paraadapt_add_pvbatch_test(Pvbatch.InterfaceExtraction.2ranks TestInterfaceExtra
   ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb" "${out}/interface-digest.json" --compare)
 set_tests_properties(Pvbatch.InterfaceExtraction.1ranks PROPERTIES FIXTURES_SETUP interface_digest)
 set_tests_properties(Pvbatch.InterfaceExtraction.2ranks PROPERTIES FIXTURES_REQUIRED interface_digest)
+foreach(ranks 1 2)
+  paraadapt_add_pvbatch_test(Pvbatch.SolutionMetric.${ranks}ranks TestSolutionMetric.py
+    RANKS ${ranks} ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb")
+endforeach()
 # The array selections of filters made in a script before their input ran, and
 # the README's pvbatch example as written.
 paraadapt_add_pvbatch_test(Pvbatch.ScriptDefaults TestScriptDefaults.py

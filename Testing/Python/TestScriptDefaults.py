@@ -96,6 +96,7 @@ else:
         if got is None or got.GetNumberOfTuples() == 0:
             failures.append("the README example gave no report (quality array missing)")
 
-for f in failures:
-    print("error: " + f)
-sys.exit(1 if failures else 0)
+# Fall off the end when passing: sys.exit(0) under mpiexec ends rank 0 before the others.
+if failures:
+    pa.die("; ".join(failures))
+print("all checks passed")

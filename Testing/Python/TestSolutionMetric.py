@@ -1,0 +1,97 @@
+"""Solution Metric under pvbatch, on 1 or 2 ranks: a metric from a field.
+
+    pvbatch TestSolutionMetric.py <plugin> <mesh>
+
+The field u = tanh(20 (x - 0.5)) (a front across the cube) gives a metric
+whose complexity over all ranks is the target; Cavity Remesh to it must put
+the small elements at the front: more tets per unit volume there than far
+from it, the mesh valid. Then the errors: a missing or a 3-component array.
+"""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import paraadapt_common as pa  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from paraview.simple import *  # noqa: E402,F401,F403
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+plugin, mesh_file = sys.argv[1:3]
+pa.load_plugin(plugin, globals())
+rank, ranks = pa.rank_info()
+failures = []
+target = 3000.0
+
+mesh = pa.distribute(OpenDataFile(mesh_file))
+field = Calculator(Input=mesh, ResultArrayName="u", Function="tanh(20*(coordsX-0.5))")
+metric = SolutionMetric(Input=field, Solution=["POINTS", "u"], Complexity=target)
+metric.UpdatePipeline()
+
+
+def tets_of(piece):
+    types = vtk_to_numpy(piece.GetCellTypesArray())
+    conn = vtk_to_numpy(piece.GetCells().GetConnectivityArray())
+    offsets = vtk_to_numpy(piece.GetCells().GetOffsetsArray())
+    tets = np.where(types == 10)[0]
+    return np.stack([conn[offsets[tets] + k] for k in range(4)], axis=1)
+
+
+# The complexity over all pieces, by the kernel's quadrature (sqrt(det M)
+# linear over each tet).
+complexity = 0.0
+for r in range(ranks):
+    piece = servermanager.Fetch(metric, r)
+    if piece.GetNumberOfCells() == 0:
+        continue
+    x = vtk_to_numpy(piece.GetPoints().GetData())
+    m = vtk_to_numpy(piece.GetPointData().GetArray("metric"))
+    full = np.zeros((len(m), 3, 3))
+    for k, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2)]):
+        full[:, i, j] = full[:, j, i] = m[:, k]
+    density = np.sqrt(np.linalg.det(full))
+    tets = tets_of(piece)
+    a, b, c, d = (x[tets[:, k]] for k in range(4))
+    volumes = np.abs(np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a))) / 6.0
+    complexity += float(np.sum(volumes * density[tets].mean(axis=1)))
+print("complexity over %d ranks %.6g (target %g)" % (ranks, complexity, target))
+if abs(complexity / target - 1.0) > 1e-6:
+    failures.append("the metric's complexity is %.6g, not %g" % (complexity, target))
+
+# Adapted to it, the mesh is fine at the front and coarse away from it.
+remesh = CavityRemesh(Input=metric, Metric=["POINTS", "metric"])
+check = MetricConformity(Input=remesh, Metric=["POINTS", "metric"], PrintReport=0)
+report, valid = pa.conformity_report(check)
+if not valid:
+    failures.append("the adapted mesh is not valid")
+near = far = 0
+for r in range(ranks):
+    piece = servermanager.Fetch(remesh, r)
+    if piece.GetNumberOfCells() == 0:
+        continue
+    x = vtk_to_numpy(piece.GetPoints().GetData())
+    centres = x[tets_of(piece)].mean(axis=1)[:, 0]
+    near += int(np.sum(np.abs(centres - 0.5) < 0.05))
+    far += int(np.sum(np.abs(centres - 0.5) > 0.4))
+# Per unit of x: the band near the front is 0.1 wide, the far one 0.2.
+ratio = (near / 0.1) / max(far / 0.2, 1.0)
+print("adapted: %d tets within 0.05 of the front, %d beyond 0.4 (density ratio %.1f)"
+      % (near, far, ratio))
+if ratio < 20.0:
+    failures.append("the front is not refined (density ratio %.1f < 20)" % ratio)
+
+# Errors: no output, a message naming the problem.
+for name, array in (("missing", ["POINTS", "no-such-array"]), ("vector", ["POINTS", "coords"])):
+    source = field if name == "missing" else Calculator(Input=mesh, ResultArrayName="coords",
+                                                         Function="coordsX*iHat+coordsY*jHat")
+    bad = SolutionMetric(Input=source, Solution=array, Complexity=target)
+    bad.UpdatePipeline()
+    out = servermanager.Fetch(bad)
+    if out is not None and out.GetPointData().GetArray("metric") is not None:
+        failures.append("a %s solution array gave a metric" % name)
+
+# Fall off the end when passing: sys.exit(0) under mpiexec ends rank 0 before the others.
+if failures:
+    pa.die("; ".join(failures))
+print("all checks passed")
