@@ -5,7 +5,9 @@
         --output out.pvtu
 
 Reads a mesh (.mesh/.meshb/.vtu/.pvtu), evaluates the analytic metric at its
-points (or uses the mesh's own `metric` point array with --metric none),
+points (or uses the mesh's own `metric` point array with --metric none, or
+derives the metric of a solution point array with --solution: the multiscale
+Lp metric of its Hessian at --complexity),
 spreads it over the ranks and runs Parallel Adapt: level 1 remeshes
 ranks x threads parts at once, the next levels the shrinking interfaces,
 every finished part streamed to a .vtu piece of the output .pvtu, which is
@@ -42,9 +44,15 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--plugin", required=True, help="path of the ParaAdapt plugin library")
     p.add_argument("--input", required=True, help="input mesh: .mesh, .meshb, .vtu or .pvtu")
-    p.add_argument("--metric", default="cube-linear",
-                   help="analytic metric (cube-linear, polar-1, polar-2, uniform) or 'none' to use the input's")
-    p.add_argument("--complexity", type=float, default=0.0, help="target complexity of the analytic metric")
+    p.add_argument("--metric", default=None,
+                   help="analytic metric (cube-linear, polar-1, polar-2, uniform) or 'none' to use the "
+                        "input's (default cube-linear)")
+    p.add_argument("--solution", default=None,
+                   help="a point array of the input: adapt to the metric of its Hessian (Solution Metric) "
+                        "at --complexity, instead of --metric")
+    p.add_argument("--norm", type=float, default=2.0, help="with --solution: p of the Lp norm (>= 1)")
+    p.add_argument("--complexity", type=float, default=0.0,
+                   help="target complexity of the analytic metric, or of the solution's")
     p.add_argument("--output", required=True, help="output .pvtu (its pieces go to the directory of its stem)")
     p.add_argument("--overwrite", action="store_true", help="allow replacing an existing output")
     p.add_argument("--levels", type=int, default=8,
@@ -61,6 +69,16 @@ def main():
                    help="also gather the pieces into one .vtu of the output's stem (rank 0 holds the whole mesh)")
     p.add_argument("--no-report", action="store_true", help="skip reading the output back for its report")
     args = p.parse_args()
+    if args.solution is not None:
+        if args.metric is not None:
+            pa.die("give --metric or --solution, not both")
+        if not args.complexity > 0:
+            pa.die("--solution needs a --complexity > 0")
+        if not args.norm >= 1:
+            pa.die("--norm must be at least 1 (got %g)" % args.norm)
+        args.metric = "none"  # the report is in the metric the mesh was adapted to
+    elif args.metric is None:
+        args.metric = "cube-linear"
 
     if not args.output.endswith(".pvtu"):
         pa.die("output '%s' must end in .pvtu" % args.output)
@@ -82,7 +100,10 @@ def main():
         mesh = CleantoGrid(Input=reader)
     else:
         mesh = pa.distribute(reader)
-    if args.metric != "none":
+    if args.solution is not None:
+        mesh = SolutionMetric(Input=mesh, Solution=["POINTS", args.solution], Complexity=args.complexity,
+                              Norm=args.norm, Hmin=args.hmin, Hmax=args.hmax)
+    elif args.metric != "none":
         mesh = AnalyticMetric(Input=mesh, MetricName=args.metric, Complexity=args.complexity)
 
     if args.levels == 0:

@@ -101,7 +101,7 @@ bool FitQuadratic(const TetMesh& mesh, const std::vector<double>& field, Index c
     double d = normal[j][j];
     for (int k = 0; k < j; ++k)
       d -= normal[j][k] * normal[j][k];
-    if (!(d > 1e-10 * largest))
+    if (!(d > 1e-6 * largest))
       return false;
     normal[j][j] = std::sqrt(d);
     for (int i = j + 1; i < Unknowns; ++i)
@@ -145,32 +145,42 @@ bool FitQuadratic(const TetMesh& mesh, const std::vector<double>& field, Index c
   return true;
 }
 
-/// Per point: the eigenvectors of |H| and its eigenvalues before the factor D.
-struct BaseMetric
+/// The metric of one point for the factor D. |H|'s eigenvalues are first
+/// floored at the value D turns into hmax^-2 (so that det |H| counts a
+/// direction without curvature as one at the largest size, not as none),
+/// then weighted by det^exponent, scaled by D and clipped to [lowest, highest].
+struct PointMetric
 {
-  std::vector<SymEigen> eigen;
+  double exponent, lowest, highest;
+
+  std::array<double, 3> Values(const SymEigen& h, double factor) const
+  {
+    const double floor = std::max(this->lowest / factor, std::numeric_limits<double>::min());
+    std::array<double, 3> v;
+    double det = 1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      v[k] = std::max(h.values[k], floor);
+      det *= v[k];
+    }
+    const double weight = this->exponent == 0.0 ? 1.0 : std::pow(det, this->exponent);
+    for (double& x : v)
+      x = std::min(this->highest, std::max(this->lowest, factor * weight * x));
+    return v;
+  }
 };
 
-SymTensor Clipped(const SymEigen& base, double factor, double lowest, double highest)
-{
-  SymEigen e = base;
-  for (double& v : e.values)
-    v = std::min(highest, std::max(lowest, factor * v));
-  return FromEigen(e);
-}
-
-/// MeshComplexity's quadrature of sqrt(det M), M = clip(factor x base).
-double Complexity(const TetMesh& mesh, const std::vector<double>& volumes, const BaseMetric& base,
-  double factor, double lowest, double highest, const LpMetricOptions& options)
+/// MeshComplexity's quadrature of sqrt(det M) for the factor D.
+double Complexity(const TetMesh& mesh, const std::vector<double>& volumes,
+  const std::vector<SymEigen>& h, const PointMetric& metric, double factor,
+  const LpMetricOptions& options)
 {
   const Index np = mesh.NumberOfPoints();
   std::vector<double> density(np);
   for (Index p = 0; p < np; ++p)
   {
-    double d = 1.0;
-    for (const double v : base.eigen[p].values)
-      d *= std::min(highest, std::max(lowest, factor * v));
-    density[p] = std::sqrt(d);
+    const std::array<double, 3> v = metric.Values(h[p], factor);
+    density[p] = std::sqrt(v[0] * v[1] * v[2]);
   }
   double sum = 0.0;
   for (Index t = 0, k = 0; t < mesh.TetCapacity(); ++t)
@@ -248,13 +258,12 @@ std::string LpMetric(const TetMesh& mesh, const std::vector<SymTensor>& hessians
   if (error.tellp() > 0)
     return error.str();
 
-  BaseMetric base;
-  base.eigen.resize(np);
+  std::vector<SymEigen> h(np);
   double largest = 0.0;
   for (Index p = 0; p < np; ++p)
   {
-    base.eigen[p] = EigenDecompose(hessians[p]);
-    for (double& v : base.eigen[p].values)
+    h[p] = EigenDecompose(hessians[p]);
+    for (double& v : h[p].values)
     {
       v = std::fabs(v);
       largest = std::max(largest, v);
@@ -262,27 +271,6 @@ std::string LpMetric(const TetMesh& mesh, const std::vector<SymTensor>& hessians
   }
   if (options.globalMax)
     largest = options.globalMax(largest);
-  // det(|H|)^(-1 / (2p + 3)) |H|: the Lp weighting of the continuous mesh.
-  const double exponent = std::isinf(options.norm) ? 0.0 : -1.0 / (2.0 * options.norm + 3.0);
-  const double floor = largest > 0.0 ? 1e-10 * largest : 1.0;
-  for (Index p = 0; p < np; ++p)
-  {
-    SymEigen& e = base.eigen[p];
-    if (!(largest > 0.0))
-    {
-      e.values = { 1.0, 1.0, 1.0 }; // no curvature anywhere: a uniform mesh
-      continue;
-    }
-    double det = 1.0;
-    for (double& v : e.values)
-    {
-      v = std::max(v, floor);
-      det *= v;
-    }
-    const double weight = std::pow(det, exponent);
-    for (double& v : e.values)
-      v *= weight;
-  }
   std::vector<double> volumes;
   volumes.reserve(mesh.NumberOfTets());
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
@@ -292,28 +280,60 @@ std::string LpMetric(const TetMesh& mesh, const std::vector<SymTensor>& hessians
       volumes.push_back(std::fabs(TetVolume(
         mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]), mesh.PointPtr(v[3]))));
     }
-  const double lowest = options.hmax > 0.0 ? 1.0 / (options.hmax * options.hmax) : 0.0;
-  const double highest = options.hmin > 0.0 ? 1.0 / (options.hmin * options.hmin)
-                                            : std::numeric_limits<double>::infinity();
-  const double unbounded = Complexity(mesh, volumes, base, 1.0, 0.0,
-    std::numeric_limits<double>::infinity(), options);
-  if (!(unbounded > 0.0))
-    return "the mesh has no volume";
-  // Without bounds the complexity goes as factor^(3/2): one step. With them,
-  // the same step again until the clipped field has the target.
-  double factor = std::pow(options.complexity / unbounded, 2.0 / 3.0);
-  double last = -1.0;
-  for (int round = 0; round < 50; ++round)
+  // Without hmax, no element larger than the mesh: the diagonal of its box
+  // bounds the sizes where the Hessian is singular, as along a front.
+  double hmax = options.hmax;
+  if (!(hmax > 0.0))
   {
-    const double c = Complexity(mesh, volumes, base, factor, lowest, highest, options);
-    if (std::fabs(c / options.complexity - 1.0) < 1e-6 || c == last)
+    double extent[6];
+    std::fill(extent, extent + 6, -std::numeric_limits<double>::infinity());
+    for (Index p = 0; p < np; ++p)
+      for (int c = 0; c < 3; ++c)
+      {
+        extent[c] = std::max(extent[c], mesh.PointPtr(p)[c]);
+        extent[3 + c] = std::max(extent[3 + c], -mesh.PointPtr(p)[c]);
+      }
+    double diagonal2 = 0.0;
+    for (int c = 0; c < 6; ++c)
+      if (options.globalMax)
+        extent[c] = options.globalMax(extent[c]);
+    for (int c = 0; c < 3; ++c)
+      diagonal2 += (extent[c] + extent[3 + c]) * (extent[c] + extent[3 + c]);
+    hmax = std::sqrt(diagonal2);
+  }
+  if (!(hmax > 0.0))
+    return "the mesh has no extent";
+  PointMetric metricAt;
+  // det(|H|)^(-1 / (2p + 3)) |H|: the Lp weighting of the continuous mesh.
+  metricAt.exponent = std::isinf(options.norm) ? 0.0 : -1.0 / (2.0 * options.norm + 3.0);
+  metricAt.lowest = 1.0 / (hmax * hmax);
+  metricAt.highest = options.hmin > 0.0 ? 1.0 / (options.hmin * options.hmin)
+                                        : std::numeric_limits<double>::infinity();
+  if (!(largest > 0.0))
+    for (SymEigen& e : h)
+      e.values = { 0.0, 0.0, 0.0 }; // no curvature anywhere: every point at the floor, a uniform mesh
+  // The complexity grows with D (as D^(3/2) where nothing is clipped or
+  // floored): from the uniform guess, D *= (target / C)^(2/3) until C is the
+  // target or stops moving (the bounds cannot give more, or less).
+  const double volume = Complexity(mesh, volumes, h, PointMetric{ 0.0, 1.0, 1.0 }, 1.0, options);
+  if (!(volume > 0.0))
+    return "the mesh has no volume";
+  double factor = 1.0, last = -1.0;
+  for (int round = 0; round < 100; ++round)
+  {
+    const double c = Complexity(mesh, volumes, h, metricAt, factor, options);
+    if (!(c > 0.0) || std::fabs(c / options.complexity - 1.0) < 1e-10 || c == last)
       break;
     last = c;
     factor *= std::pow(options.complexity / c, 2.0 / 3.0);
   }
   metric.resize(np);
   for (Index p = 0; p < np; ++p)
-    metric[p] = Clipped(base.eigen[p], factor, lowest, highest);
+  {
+    SymEigen e = h[p];
+    e.values = metricAt.Values(h[p], factor);
+    metric[p] = FromEigen(e);
+  }
   return "";
 }
 } // namespace paraadapt

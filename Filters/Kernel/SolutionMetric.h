@@ -35,26 +35,27 @@ struct LpMetricOptions
   double norm = 2.0;         // p of the Lp norm (>= 1; infinity: the L-infinity metric)
   double complexity = 1.0e4; // target integral of sqrt(det M) over the mesh
   double hmin = 0.0;         // smallest size (0: no bound)
-  double hmax = 0.0;         // largest size (0: no bound)
+  double hmax = 0.0;         // largest size (0: the diagonal of the mesh's bounding box)
   /// Sum over all processes (identity when null): the complexity is an
   /// integral over the whole mesh, which may be spread over processes.
   std::function<double(double)> globalSum;
-  /// Largest |eigenvalue| over all processes (identity when null).
+  /// Maximum over all processes (identity when null).
   std::function<double(double)> globalMax;
 };
 
 /**
  * The multiscale Lp metric of the Hessians:
  *   M = D det(|H|)^(-1 / (2p + 3)) |H|,
- * |H| the Hessian with its eigenvalues made positive (and no smaller than
- * 1e-10 times the largest over the mesh, so that a flat region asks for the
- * largest elements rather than for none), and D the factor for which the
- * complexity (MeshComplexity's quadrature) is the target. With hmin or hmax
- * the eigenvalues are clipped to [hmax^-2, hmin^-2] and D is found again
- * until the clipped field has the target complexity (to 1e-6, at most 50
- * rounds); a field that cannot reach it under the bounds (too small a target
- * for hmax, too large for hmin) stays at the nearest bound. A field without
- * curvature anywhere gives the uniform metric of that complexity.
+ * |H| the Hessian with its eigenvalues made positive and floored at
+ * 1 / (D hmax^2), so that a direction without curvature (along a front)
+ * counts in det |H| as one at the largest size rather than as none, and D the
+ * factor for which the complexity (MeshComplexity's quadrature) is the
+ * target. The eigenvalues of M are clipped to [hmax^-2, hmin^-2] (hmax 0:
+ * the diagonal of the mesh's bounding box; hmin 0: no bound). D is found by
+ * D *= (target / C)^(2/3) from D = 1 until the complexity C is the target to
+ * 1e-10 or stops moving (at most 100 rounds): a target out of reach under the
+ * bounds leaves the field at the nearest bound. A field without curvature
+ * anywhere gives the uniform metric of the target.
  *
  * Returns "" or an error (a bad option, or Hessians of the wrong size).
  */

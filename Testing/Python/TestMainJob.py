@@ -96,6 +96,35 @@ sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", pieced, "--metri
 paraadapt_main.main()
 print("an output of %d pieces reported valid with --levels 0" % len(written))
 
+# From a solution instead of a metric: --solution names a point array of the input.
+# The Pragmatic mesh (49 k tets) beside the test mesh: the Hessian of each rank's
+# piece of a 162-tet cube would be fitted from a handful of points.
+with_solution = os.path.join(out_dir, "solution.vtu")
+writer = XMLUnstructuredGridWriter(
+    Input=Calculator(Input=OpenDataFile(os.path.join(os.path.dirname(mesh_file), "pragmatic-cube-linear.meshb")),
+                     ResultArrayName="u", Function="tanh(20*(coordsX-0.5))"),
+    FileName=with_solution, DataMode="Binary", CompressorType="ZLib")
+writer.UpdatePipeline()
+adapted = os.path.join(out_dir, "solution.pvtu")
+sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", with_solution, "--solution", "u",
+            "--complexity", "3000", "--output", adapted, "--min-tets-per-part", "2000"]
+paraadapt_main.main()  # dies unless the output reads back valid
+solved = OpenDataFile(adapted)
+solved.UpdatePipeline()
+solved_cells = solved.GetDataInformation().GetNumberOfCells()
+print("adapted to the solution's metric: %d cells" % solved_cells)
+# A unit mesh has about 6 to 10 tets per unit of complexity (and a few surface triangles).
+if not 3 * 3000 <= solved_cells <= 15 * 3000:
+    pa.die("the solution's metric at complexity 3000 gave %d cells" % solved_cells)
+sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", with_solution, "--solution", "u",
+            "--metric", "cube-linear", "--complexity", "3000", "--output", adapted + "x.pvtu"]
+try:
+    paraadapt_main.main()
+    pa.die("--metric and --solution together were accepted")
+except SystemExit as e:
+    if e.code == 0 or e.code is None:
+        pa.die("--metric and --solution together were accepted")
+
 # The same file must not be overwritten without --overwrite.
 sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", mesh_file, "--output", output]
 try:
