@@ -103,8 +103,8 @@
         eigenvalues, p the Norm, and D the factor that gives the metric the target
         Complexity (the integral of sqrt(det M), about the number of vertices of the adapted
         mesh). Sizes are clipped to [Hmin, Hmax] when set, the complexity kept. Under MPI the
-        complexity is that of the whole mesh; points on a piece's boundary are fitted from
-        their side only.
+        complexity is that of the whole mesh, and each piece is fitted with two layers of
+        ghost cells: the metric does not depend on the number of processes.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -2,12 +2,15 @@
 
 #include "SolutionMetric.h"
 #include "TetMesh.h"
+#include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
 
 #include <vtkCommunicator.h>
 #include <vtkDataArray.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
+#include <vtkGhostCellsGenerator.h>
+#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
@@ -17,6 +20,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkSolutionMetricFilter);
@@ -53,21 +57,27 @@ int vtkSolutionMetricFilter::RequestData(
   }
   paraadapt::TetMesh mesh;
   std::vector<double> field;
-  if (error.empty() && input->GetNumberOfCells() > 0)
+  vtkParaAdaptMeshConverter::Options convert;
+  convert.deriveBoundaryTriangles = false;
+  convert.requirePositiveTets = true;
+  if (error.empty() && input->GetNumberOfCells() > 0 &&
+    vtkParaAdaptMeshConverter::ToTetMesh(input, nullptr, convert, mesh, error))
   {
-    vtkParaAdaptMeshConverter::Options options;
-    options.deriveBoundaryTriangles = false;
-    options.requirePositiveTets = true;
-    if (vtkParaAdaptMeshConverter::ToTetMesh(input, nullptr, options, mesh, error))
-    {
-      field.resize(mesh.NumberOfPoints());
-      for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
-        field[p] = solution->GetComponent(p, 0);
-    }
+    field.resize(mesh.NumberOfPoints());
+    for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+      field[p] = solution->GetComponent(p, 0);
   }
   std::vector<paraadapt::SymTensor> hessians, metric;
   if (error.empty())
     error = paraadapt::RecoverHessians(mesh, field, hessians);
+  // Under MPI a point on a piece's boundary sees only its side of its ring:
+  // fit again on the piece with two layers of ghost cells (the 2-ring of every
+  // own point), matched back by point global id.
+  int anyError = error.empty() ? 0 : 1, globalError = anyError;
+  if (c)
+    c->AllReduce(&anyError, &globalError, 1, vtkCommunicator::MAX_OP);
+  if (c && !globalError)
+    error = this->FitWithGhosts(input, solution->GetName(), c, hessians);
   // Every rank takes part in the sums below, or none: agree on failure first.
   int failed = error.empty() ? 0 : 1, anyFailed = failed;
   if (c)
@@ -113,6 +123,51 @@ int vtkSolutionMetricFilter::RequestData(
   // Active tensors: ParaView's array pickers and Tensor Glyph default to it.
   output->GetPointData()->SetTensors(array);
   return 1;
+}
+
+std::string vtkSolutionMetricFilter::FitWithGhosts(vtkUnstructuredGrid* input,
+  const char* solutionName, vtkMultiProcessController* c,
+  std::vector<paraadapt::SymTensor>& hessians)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> withIds = vtkParaAdaptExchange::WithGlobalIds(input, false, c);
+  vtkNew<vtkGhostCellsGenerator> ghosts;
+  ghosts->SetController(c);
+  ghosts->BuildIfRequiredOff();
+  ghosts->SetNumberOfGhostLayers(2);
+  ghosts->SetInputData(withIds);
+  ghosts->Update();
+  vtkUnstructuredGrid* ghosted = vtkUnstructuredGrid::SafeDownCast(ghosts->GetOutputDataObject(0));
+  vtkDataArray* ids = withIds->GetPointData()->GetGlobalIds();
+  vtkDataArray* ghostedIds = ghosted ? ghosted->GetPointData()->GetGlobalIds() : nullptr;
+  vtkDataArray* ghostedSolution =
+    ghosted ? ghosted->GetPointData()->GetArray(solutionName ? solutionName : "") : nullptr;
+  if (input->GetNumberOfCells() == 0)
+    return "";
+  if (!ids || !ghostedIds || !ghostedSolution)
+    return "the ghost cells of the piece lack the solution or the point global ids";
+  paraadapt::TetMesh mesh;
+  std::string error;
+  vtkParaAdaptMeshConverter::Options convert;
+  convert.deriveBoundaryTriangles = false;
+  if (!vtkParaAdaptMeshConverter::ToTetMesh(ghosted, nullptr, convert, mesh, error))
+    return "with ghost cells: " + error;
+  std::vector<double> field(mesh.NumberOfPoints());
+  for (vtkIdType p = 0; p < ghosted->GetNumberOfPoints(); ++p)
+    field[p] = ghostedSolution->GetComponent(p, 0);
+  std::vector<paraadapt::SymTensor> all;
+  error = paraadapt::RecoverHessians(mesh, field, all);
+  if (!error.empty())
+    return "with ghost cells: " + error;
+  std::unordered_map<long long, vtkIdType> pointOfId;
+  for (vtkIdType p = 0; p < ghosted->GetNumberOfPoints(); ++p)
+    pointOfId.emplace(static_cast<long long>(ghostedIds->GetComponent(p, 0)), p);
+  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+  {
+    const auto found = pointOfId.find(static_cast<long long>(ids->GetComponent(p, 0)));
+    if (found != pointOfId.end())
+      hessians[p] = all[found->second];
+  }
+  return "";
 }
 
 void vtkSolutionMetricFilter::PrintSelf(ostream& os, vtkIndent indent)

@@ -12,15 +12,19 @@
  * sqrt(det M), about the number of vertices of the adapted mesh; 6 to 10 tets
  * per unit). Sizes are clipped to [Hmin, Hmax] when set, D then found again.
  *
- * Under MPI the complexity is summed over the ranks; each rank recovers the
- * Hessians of its piece from its own points, so the points on a piece's
- * boundary are fitted one-sidedly (the same as on the domain's boundary).
+ * Under MPI the complexity is summed over the ranks, and the Hessians are
+ * fitted on each piece with two layers of ghost cells (vtkGhostCellsGenerator),
+ * so that a point on a piece's boundary sees its whole 2-ring.
  */
 #ifndef vtkSolutionMetricFilter_h
 #define vtkSolutionMetricFilter_h
 
 #include "ParaAdaptFiltersCoreModule.h" // for export macro
 #include <vtkUnstructuredGridAlgorithm.h>
+
+#include <array>  // for the Hessians
+#include <string> // for the errors
+#include <vector> // for the Hessians
 
 class vtkMultiProcessController;
 
@@ -64,6 +68,11 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  /// The Hessians of `input`'s points fitted on the piece with two ghost
+  /// layers (collective); "" or an error.
+  std::string FitWithGhosts(vtkUnstructuredGrid* input, const char* solutionName,
+    vtkMultiProcessController* c, std::vector<std::array<double, 6>>& hessians);
+
   vtkSolutionMetricFilter(const vtkSolutionMetricFilter&) = delete;
   void operator=(const vtkSolutionMetricFilter&) = delete;
 

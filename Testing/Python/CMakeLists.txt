@@ -48,10 +48,13 @@ paraadapt_add_pvbatch_test(Pvbatch.InterfaceExtraction.2ranks TestInterfaceExtra
   ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb" "${out}/interface-digest.json" --compare)
 set_tests_properties(Pvbatch.InterfaceExtraction.1ranks PROPERTIES FIXTURES_SETUP interface_digest)
 set_tests_properties(Pvbatch.InterfaceExtraction.2ranks PROPERTIES FIXTURES_REQUIRED interface_digest)
-foreach(ranks 1 2)
-  paraadapt_add_pvbatch_test(Pvbatch.SolutionMetric.${ranks}ranks TestSolutionMetric.py
-    RANKS ${ranks} ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb")
-endforeach()
+# The 2-rank metric must equal the 1-rank one, recorded by the first test.
+paraadapt_add_pvbatch_test(Pvbatch.SolutionMetric.1ranks TestSolutionMetric.py
+  RANKS 1 ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb" "${out}/solution-metric.npy")
+paraadapt_add_pvbatch_test(Pvbatch.SolutionMetric.2ranks TestSolutionMetric.py
+  RANKS 2 ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb" "${out}/solution-metric.npy" --compare)
+set_tests_properties(Pvbatch.SolutionMetric.1ranks PROPERTIES FIXTURES_SETUP solution_metric)
+set_tests_properties(Pvbatch.SolutionMetric.2ranks PROPERTIES FIXTURES_REQUIRED solution_metric)
 # The array selections of filters made in a script before their input ran, and
 # the README's pvbatch example as written.
 paraadapt_add_pvbatch_test(Pvbatch.ScriptDefaults TestScriptDefaults.py

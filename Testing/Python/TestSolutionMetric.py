@@ -1,6 +1,6 @@
 """Solution Metric under pvbatch, on 1 or 2 ranks: a metric from a field.
 
-    pvbatch TestSolutionMetric.py <plugin> <mesh>
+    pvbatch TestSolutionMetric.py <plugin> <mesh> <digest.npy> [--compare]
 
 The field u = tanh(20 (x - 0.5)) (a front across the cube) gives a metric
 whose complexity over all ranks is the target; Cavity Remesh to it must put
@@ -18,7 +18,8 @@ from paraview import servermanager  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
-plugin, mesh_file = sys.argv[1:3]
+plugin, mesh_file, digest_file = sys.argv[1:4]
+compare = "--compare" in sys.argv
 pa.load_plugin(plugin, globals())
 rank, ranks = pa.rank_info()
 failures = []
@@ -56,6 +57,28 @@ for r in range(ranks):
     volumes = np.abs(np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a))) / 6.0
     complexity += float(np.sum(volumes * density[tets].mean(axis=1)))
 print("complexity over %d ranks %.6g (target %g)" % (ranks, complexity, target))
+by_position = {}
+for r in range(ranks):
+    piece = servermanager.Fetch(metric, r)
+    if piece.GetNumberOfCells() == 0:
+        continue
+    x = vtk_to_numpy(piece.GetPoints().GetData())
+    m = vtk_to_numpy(piece.GetPointData().GetArray("metric"))
+    for i in range(len(x)):
+        by_position[tuple(np.round(x[i], 12))] = m[i]
+table = np.array([list(k) + list(v) for k, v in sorted(by_position.items())])
+if compare:
+    serial = np.load(digest_file)
+    if serial.shape != table.shape or np.abs(serial[:, :3] - table[:, :3]).max() > 0:
+        failures.append("the %d-rank metric is not on the points of the serial one" % ranks)
+    else:
+        scale = np.abs(serial[:, 3:]).max(axis=1)
+        worst = float((np.abs(serial[:, 3:] - table[:, 3:]).max(axis=1) / scale).max())
+        print("metric with %d ranks against 1 rank: largest relative difference %.3g" % (ranks, worst))
+        if worst > 1e-9:
+            failures.append("the metric depends on the number of ranks (%.3g)" % worst)
+else:
+    np.save(digest_file, table)
 if abs(complexity / target - 1.0) > 1e-6:
     failures.append("the metric's complexity is %.6g, not %g" % (complexity, target))
 
