@@ -116,21 +116,21 @@ print("adapted to the solution's metric: %d cells" % solved_cells)
 # A unit mesh has about 6 to 10 tets per unit of complexity (and a few surface triangles).
 if not 3 * 3000 <= solved_cells <= 15 * 3000:
     pa.die("the solution's metric at complexity 3000 gave %d cells" % solved_cells)
-sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", with_solution, "--solution", "u",
-            "--metric", "cube-linear", "--complexity", "3000", "--output", adapted + "x.pvtu"]
-try:
-    paraadapt_main.main()
-    pa.die("--metric and --solution together were accepted")
-except SystemExit as e:
-    if e.code == 0 or e.code is None:
-        pa.die("--metric and --solution together were accepted")
 
+
+def refused(arguments, what):
+    """The job with these arguments must stop with an error."""
+    sys.argv = ["paraadapt_main.py", "--plugin", plugin] + arguments
+    try:
+        paraadapt_main.main()
+    except SystemExit as e:
+        if e.code not in (0, None):
+            return
+    pa.die("%s was accepted" % what)
+
+
+refused(["--input", with_solution, "--solution", "u", "--metric", "cube-linear", "--complexity", "3000",
+         "--output", adapted + "x.pvtu"], "--metric with --solution")
 # The same file must not be overwritten without --overwrite.
-sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", mesh_file, "--output", output]
-try:
-    paraadapt_main.main()
-    pa.die("an existing output was overwritten without --overwrite")
-except SystemExit as e:
-    if e.code == 0 or e.code is None:
-        pa.die("an existing output was accepted without --overwrite")
+refused(["--input", mesh_file, "--output", output], "an existing output without --overwrite")
 print("main job output checked")

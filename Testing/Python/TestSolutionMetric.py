@@ -40,8 +40,9 @@ def tets_of(piece):
 
 
 # The complexity over all pieces, by the kernel's quadrature (sqrt(det M)
-# linear over each tet).
+# linear over each tet), and the metric of every point by position.
 complexity = 0.0
+by_position = {}
 for r in range(ranks):
     piece = servermanager.Fetch(metric, r)
     if piece.GetNumberOfCells() == 0:
@@ -56,16 +57,9 @@ for r in range(ranks):
     a, b, c, d = (x[tets[:, k]] for k in range(4))
     volumes = np.abs(np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a))) / 6.0
     complexity += float(np.sum(volumes * density[tets].mean(axis=1)))
-print("complexity over %d ranks %.6g (target %g)" % (ranks, complexity, target))
-by_position = {}
-for r in range(ranks):
-    piece = servermanager.Fetch(metric, r)
-    if piece.GetNumberOfCells() == 0:
-        continue
-    x = vtk_to_numpy(piece.GetPoints().GetData())
-    m = vtk_to_numpy(piece.GetPointData().GetArray("metric"))
     for i in range(len(x)):
         by_position[tuple(np.round(x[i], 12))] = m[i]
+print("complexity over %d ranks %.6g (target %g)" % (ranks, complexity, target))
 table = np.array([list(k) + list(v) for k, v in sorted(by_position.items())])
 if compare:
     serial = np.load(digest_file)
