@@ -19,6 +19,7 @@
 #include <vtkPointData.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <cmath>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -46,11 +47,15 @@ int vtkSolutionMetricFilter::RequestData(
     this->Controller && this->Controller->GetNumberOfProcesses() > 1 ? this->Controller : nullptr;
   std::string error;
   vtkDataArray* solution = this->GetInputArrayToProcess(0, inputVector);
-  if (!solution)
+  if (!solution && input->GetNumberOfCells() == 0)
+  {
+    // An empty piece (a rank holding no cells) has no arrays: nothing to fit.
+  }
+  else if (!solution)
   {
     error = "no solution point array: set Solution to a 1-component point array";
   }
-  else if (solution->GetNumberOfComponents() != 1)
+  else if (solution && solution->GetNumberOfComponents() != 1)
   {
     error = std::string("the solution array '") + (solution->GetName() ? solution->GetName() : "") +
       "' has " + std::to_string(solution->GetNumberOfComponents()) + " components, not 1";
@@ -68,16 +73,28 @@ int vtkSolutionMetricFilter::RequestData(
       field[p] = solution->GetComponent(p, 0);
   }
   std::vector<paraadapt::SymTensor> hessians, metric;
-  if (error.empty())
-    error = paraadapt::RecoverHessians(mesh, field, hessians);
-  // Under MPI a point on a piece's boundary sees only its side of its ring:
-  // fit again on the piece with two layers of ghost cells (the 2-ring of every
-  // own point), matched back by point global id.
-  int anyError = error.empty() ? 0 : 1, globalError = anyError;
-  if (c)
+  if (!c)
+  {
+    if (error.empty())
+      error = paraadapt::RecoverHessians(mesh, field, hessians);
+  }
+  else
+  {
+    // Collective: every rank comes here, with or without an error.
+    // Under MPI a point on a piece's boundary would see only its side of its
+    // ring: the fit is made on the piece with two layers of ghost cells (the
+    // 2-ring of every own point) and matched back by point global id. The
+    // field is checked here first, so that an error names this piece's point.
+    for (std::size_t p = 0; p < field.size() && error.empty(); ++p)
+      if (!std::isfinite(field[p]))
+        error = "the solution at point " + std::to_string(p) + " is not finite";
+    hessians.assign(field.size(), paraadapt::SymTensor{ 0, 0, 0, 0, 0, 0 });
+    int anyError = error.empty() ? 0 : 1, globalError = anyError;
     c->AllReduce(&anyError, &globalError, 1, vtkCommunicator::MAX_OP);
-  if (c && !globalError)
-    error = this->FitWithGhosts(input, solution->GetName(), c, hessians);
+    if (!globalError)
+      error = this->FitWithGhosts(
+        input, solution && solution->GetName() ? solution->GetName() : "", c, hessians);
+  }
   // Every rank takes part in the sums below, or none: agree on failure first.
   int failed = error.empty() ? 0 : 1, anyFailed = failed;
   if (c)

@@ -76,6 +76,23 @@ else:
 if abs(complexity / target - 1.0) > 1e-6:
     failures.append("the metric's complexity is %.6g, not %g" % (complexity, target))
 
+# Not redistributed, the Medit reader leaves every rank but the first empty:
+# the filter must not hang, and the first rank's metric is the serial one.
+if compare and ranks > 1:
+    whole = SolutionMetric(Input=Calculator(Input=OpenDataFile(mesh_file), ResultArrayName="u",
+                                            Function="tanh(20*(coordsX-0.5))"),
+                           Solution=["POINTS", "u"], Complexity=target)
+    whole.UpdatePipeline()
+    first = servermanager.Fetch(whole, 0)
+    x = vtk_to_numpy(first.GetPoints().GetData())
+    m = vtk_to_numpy(first.GetPointData().GetArray("metric"))
+    order = np.lexsort((np.round(x[:, 2], 12), np.round(x[:, 1], 12), np.round(x[:, 0], 12)))
+    serial = np.load(digest_file)
+    if len(order) != len(serial) or np.abs(m[order] - serial[:, 3:]).max() > 1e-9 * np.abs(serial[:, 3:]).max():
+        failures.append("with the other ranks empty, the first rank's metric is not the serial one")
+    else:
+        print("with %d ranks, all cells on the first: the serial metric" % ranks)
+
 # Adapted to it, the mesh is fine at the front and coarse away from it.
 remesh = CavityRemesh(Input=metric, Metric=["POINTS", "metric"])
 check = MetricConformity(Input=remesh, Metric=["POINTS", "metric"], PrintReport=0)
