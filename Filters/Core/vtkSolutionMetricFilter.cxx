@@ -19,7 +19,6 @@
 #include <vtkPointData.h>
 #include <vtkUnstructuredGrid.h>
 
-#include <cmath>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -55,7 +54,7 @@ int vtkSolutionMetricFilter::RequestData(
   {
     error = "no solution point array: set Solution to a 1-component point array";
   }
-  else if (solution && solution->GetNumberOfComponents() != 1)
+  else if (solution->GetNumberOfComponents() != 1)
   {
     error = std::string("the solution array '") + (solution->GetName() ? solution->GetName() : "") +
       "' has " + std::to_string(solution->GetNumberOfComponents()) + " components, not 1";
@@ -85,9 +84,8 @@ int vtkSolutionMetricFilter::RequestData(
     // ring: the fit is made on the piece with two layers of ghost cells (the
     // 2-ring of every own point) and matched back by point global id. The
     // field is checked here first, so that an error names this piece's point.
-    for (std::size_t p = 0; p < field.size() && error.empty(); ++p)
-      if (!std::isfinite(field[p]))
-        error = "the solution at point " + std::to_string(p) + " is not finite";
+    if (error.empty())
+      error = paraadapt::CheckSolution(field, static_cast<paraadapt::Index>(field.size()));
     hessians.assign(field.size(), paraadapt::SymTensor{ 0, 0, 0, 0, 0, 0 });
     int anyError = error.empty() ? 0 : 1, globalError = anyError;
     c->AllReduce(&anyError, &globalError, 1, vtkCommunicator::MAX_OP);

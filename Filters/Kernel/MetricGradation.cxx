@@ -2,6 +2,7 @@
 // asks for may grow at most by the factor beta per unit of metric length, so
 // M_b is intersected with M_a scaled by (1 + l_a(ab) ln beta)^-2, and back.
 #include "Metric.h"
+#include "PointNeighbours.h"
 #include "Remesher.h"
 
 #include <algorithm>
@@ -13,22 +14,8 @@ void GradeMetric(TetMesh& mesh, double beta)
 {
   if (!(beta > 1.0) || !mesh.HasMetric())
     return;
-  std::vector<std::uint64_t> edges;
-  edges.reserve(7 * std::size_t(mesh.NumberOfPoints()));
-  static const int tetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-  {
-    if (!mesh.IsTetAlive(t))
-      continue;
-    const Index* v = mesh.Tet(t);
-    for (const auto& e : tetEdges)
-    {
-      const Index a = std::min(v[e[0]], v[e[1]]), b = std::max(v[e[0]], v[e[1]]);
-      edges.push_back((std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  // Every edge once, from its smaller end: in (a, b) order, a < b.
+  const PointNeighbours neighbours(mesh);
   const double logBeta = std::log(beta);
   // A change of less than this relative determinant is not propagated.
   const double tolerance = 1e-3;
@@ -51,12 +38,13 @@ void GradeMetric(TetMesh& mesh, double beta)
   for (int sweep = 0; sweep < 32; ++sweep)
   {
     bool changed = false;
-    for (const std::uint64_t e : edges)
-    {
-      const Index a = static_cast<Index>(e >> 32), b = static_cast<Index>(e & 0xFFFFFFFFu);
-      changed = relax(a, b) || changed;
-      changed = relax(b, a) || changed;
-    }
+    for (Index a = 0; a < mesh.NumberOfPoints(); ++a)
+      for (const Index* b = std::upper_bound(neighbours.First(a), neighbours.Last(a), a);
+           b != neighbours.Last(a); ++b)
+      {
+        changed = relax(a, *b) || changed;
+        changed = relax(*b, a) || changed;
+      }
     if (!changed)
       break;
   }

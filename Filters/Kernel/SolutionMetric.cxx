@@ -1,6 +1,7 @@
 #include "SolutionMetric.h"
 
 #include "Metric.h"
+#include "PointNeighbours.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,48 +12,6 @@ namespace paraadapt
 {
 namespace
 {
-/// Points sharing an edge with each point, as a compressed list.
-struct PointNeighbours
-{
-  std::vector<Index> begin; // per point + 1
-  std::vector<Index> list;
-
-  explicit PointNeighbours(const TetMesh& mesh)
-  {
-    const Index np = mesh.NumberOfPoints();
-    std::vector<Index> count(np + 1, 0);
-    for (Index t = 0; t < mesh.TetCapacity(); ++t)
-      if (mesh.IsTetAlive(t))
-        for (int k = 0; k < 4; ++k)
-          count[mesh.Tet(t)[k] + 1] += 3;
-    for (Index p = 0; p < np; ++p)
-      count[p + 1] += count[p];
-    std::vector<Index> fill(count.begin(), count.end() - 1);
-    std::vector<Index> all(count[np]);
-    for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    {
-      if (!mesh.IsTetAlive(t))
-        continue;
-      const Index* v = mesh.Tet(t);
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-          if (i != j)
-            all[fill[v[i]]++] = v[j];
-    }
-    // Each neighbour once: sorted and unique per point.
-    this->begin.assign(np + 1, 0);
-    this->list.reserve(all.size() / 3);
-    for (Index p = 0; p < np; ++p)
-    {
-      auto first = all.begin() + count[p], last = all.begin() + count[p + 1];
-      std::sort(first, last);
-      last = std::unique(first, last);
-      this->list.insert(this->list.end(), first, last);
-      this->begin[p + 1] = static_cast<Index>(this->list.size());
-    }
-  }
-};
-
 constexpr int Unknowns = 9; // gradient (3), then Hessian XX, YY, ZZ, XY, YZ, XZ
 
 /// Least-squares quadratic through (x0, u0) over `points`; false if they do
@@ -194,29 +153,31 @@ double Complexity(const TetMesh& mesh, const std::vector<double>& volumes,
 }
 } // namespace
 
+std::string CheckSolution(const std::vector<double>& field, Index points)
+{
+  std::ostringstream error;
+  if (field.size() != static_cast<std::size_t>(points))
+    error << "the solution has " << field.size() << " values for " << points << " points";
+  for (Index p = 0; error.tellp() == 0 && p < points; ++p)
+    if (!std::isfinite(field[p]))
+      error << "the solution at point " << p << " is not finite";
+  return error.str();
+}
+
 std::string RecoverHessians(
   const TetMesh& mesh, const std::vector<double>& field, std::vector<SymTensor>& hessians)
 {
   const Index np = mesh.NumberOfPoints();
-  std::ostringstream error;
-  if (field.size() != static_cast<std::size_t>(np))
-  {
-    error << "the solution has " << field.size() << " values for " << np << " points";
-    return error.str();
-  }
-  for (Index p = 0; p < np; ++p)
-    if (!std::isfinite(field[p]))
-    {
-      error << "the solution at point " << p << " is not finite";
-      return error.str();
-    }
+  const std::string error = CheckSolution(field, np);
+  if (!error.empty())
+    return error;
   const PointNeighbours ring(mesh);
   hessians.assign(np, SymTensor{ 0, 0, 0, 0, 0, 0 });
   std::vector<Index> points;
   std::vector<Index> stamp(np, InvalidIndex);
   for (Index p = 0; p < np; ++p)
   {
-    points.assign(ring.list.begin() + ring.begin[p], ring.list.begin() + ring.begin[p + 1]);
+    points.assign(ring.First(p), ring.Last(p));
     if (points.size() >= 12 && FitQuadratic(mesh, field, p, points, hessians[p]))
       continue;
     // Too few neighbours (a corner, an edge of the boundary): the 2-ring.
@@ -225,13 +186,12 @@ std::string RecoverHessians(
       stamp[q] = p;
     const std::size_t first = points.size();
     for (std::size_t i = 0; i < first; ++i)
-      for (Index k = ring.begin[points[i]]; k < ring.begin[points[i] + 1]; ++k)
+      for (const Index* r = ring.First(points[i]); r != ring.Last(points[i]); ++r)
       {
-        const Index r = ring.list[k];
-        if (stamp[r] != p)
+        if (stamp[*r] != p)
         {
-          stamp[r] = p;
-          points.push_back(r);
+          stamp[*r] = p;
+          points.push_back(*r);
         }
       }
     if (!FitQuadratic(mesh, field, p, points, hessians[p]))
@@ -259,18 +219,12 @@ std::string LpMetric(const TetMesh& mesh, const std::vector<SymTensor>& hessians
     return error.str();
 
   std::vector<SymEigen> h(np);
-  double largest = 0.0;
   for (Index p = 0; p < np; ++p)
   {
     h[p] = EigenDecompose(hessians[p]);
     for (double& v : h[p].values)
-    {
       v = std::fabs(v);
-      largest = std::max(largest, v);
-    }
   }
-  if (options.globalMax)
-    largest = options.globalMax(largest);
   std::vector<double> volumes;
   volumes.reserve(mesh.NumberOfTets());
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
@@ -280,6 +234,13 @@ std::string LpMetric(const TetMesh& mesh, const std::vector<SymTensor>& hessians
       volumes.push_back(std::fabs(TetVolume(
         mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]), mesh.PointPtr(v[3]))));
     }
+  double volume = 0.0;
+  for (const double v : volumes)
+    volume += v;
+  if (options.globalSum)
+    volume = options.globalSum(volume);
+  if (!(volume > 0.0))
+    return "the mesh has no volume";
   // Without hmax, no element larger than the mesh: the diagonal of its box
   // bounds the sizes where the Hessian is singular, as along a front.
   double hmax = options.hmax;
@@ -309,15 +270,10 @@ std::string LpMetric(const TetMesh& mesh, const std::vector<SymTensor>& hessians
   metricAt.lowest = 1.0 / (hmax * hmax);
   metricAt.highest = options.hmin > 0.0 ? 1.0 / (options.hmin * options.hmin)
                                         : std::numeric_limits<double>::infinity();
-  if (!(largest > 0.0))
-    for (SymEigen& e : h)
-      e.values = { 0.0, 0.0, 0.0 }; // no curvature anywhere: every point at the floor, a uniform mesh
   // The complexity grows with D (as D^(3/2) where nothing is clipped or
-  // floored): from the uniform guess, D *= (target / C)^(2/3) until C is the
-  // target or stops moving (the bounds cannot give more, or less).
-  const double volume = Complexity(mesh, volumes, h, PointMetric{ 0.0, 1.0, 1.0 }, 1.0, options);
-  if (!(volume > 0.0))
-    return "the mesh has no volume";
+  // floored): from D = 1, D *= (target / C)^(2/3) until C is the target or
+  // stops moving (the bounds cannot give more, or less). A field without
+  // curvature has every eigenvalue at the floor: a uniform metric.
   double factor = 1.0, last = -1.0;
   for (int round = 0; round < 100; ++round)
   {

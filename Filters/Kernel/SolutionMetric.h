@@ -14,6 +14,10 @@
 
 namespace paraadapt
 {
+/// "" or an error naming the problem: a field of another size than `points`,
+/// or the first point whose value is not finite.
+std::string CheckSolution(const std::vector<double>& field, Index points);
+
 /**
  * Hessian of the field (one value per point) at every point, by a weighted
  * least-squares fit of a quadratic through the point's value over its
@@ -24,8 +28,7 @@ namespace paraadapt
  * at the rounding level of the field's variation around it (a linear
  * field), gets a zero Hessian.
  *
- * Returns "" or an error naming the first offending point: a field of the
- * wrong size or with a non-finite value. O(points x ring size).
+ * Returns "" or CheckSolution's error. O(points x ring size).
  */
 std::string RecoverHessians(
   const TetMesh& mesh, const std::vector<double>& field, std::vector<SymTensor>& hessians);
