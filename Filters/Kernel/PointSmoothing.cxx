@@ -3,7 +3,8 @@
 // neighbour), which is its re-insertion into its own ball: the ball is the
 // cavity, reconnected to the moved point. Surface points move in their
 // plane, ridge points along their line; the move is kept only if every tet
-// of the ball stays positive and the worst quality improves.
+// of the ball stays positive and the worst quality improves, by a margin or
+// with the point's worst edge length nearer to 1 (see LengthDeviation).
 #include "Metric.h"
 #include "Predicates.h"
 #include "RemeshState.h"
@@ -32,6 +33,21 @@ void Normalize(double n[3])
   if (l > 0)
     for (int k = 0; k < 3; ++k)
       n[k] /= l;
+}
+
+/// How far a metric length is from 1, the same for l and 1/l: |l - 1/l|.
+double LengthDeviation(double l)
+{
+  return std::fabs(l - 1.0 / l);
+}
+
+/// The largest LengthDeviation over the edges from p to its neighbours.
+double WorstDeviation(const RemeshState& state, Index p, const std::vector<Index>& neighbours)
+{
+  double worst = 0.0;
+  for (const Index y : neighbours)
+    worst = std::max(worst, LengthDeviation(state.Length(p, y)));
+  return worst;
 }
 
 bool Smooth(RemeshState& state, Index p)
@@ -97,9 +113,11 @@ bool Smooth(RemeshState& state, Index p)
   // Target: mean of the points at unit length from each neighbour along
   // the edge towards p.
   double target[3] = { 0, 0, 0 };
+  double oldDeviation = 0.0;
   for (const Index y : neighbours)
   {
     const double l = state.Length(p, y);
+    oldDeviation = std::max(oldDeviation, LengthDeviation(l));
     const double* z = mesh.PointPtr(y);
     for (int c = 0; c < 3; ++c)
       target[c] += z[c] + (x[c] - z[c]) / std::max(l, 1e-12);
@@ -109,6 +127,14 @@ bool Smooth(RemeshState& state, Index p)
     d[c] = target[c] / static_cast<double>(neighbours.size()) - x[c];
   if (kind != PointKind::Interior)
     Project(d, feature, kind == PointKind::Ridge);
+  // A move that raises the worst quality by less than the margin must also
+  // bring the point's worst edge nearer to unit length: moves of ever smaller
+  // gains otherwise kept most points of an adapted mesh moving pass after
+  // pass, and every move re-opens the swaps and smoothing of its neighbours
+  // (Documentation/Benchmarks.md).
+  const double margin = 1.0 + state.Options.smoothQualityGain;
+  const double clearBar = oldWorst * margin * margin * margin; // cubed, as oldWorst
+  const double lengthBar = oldDeviation * (1.0 - state.Options.smoothLengthGain);
   const Point3 old{ x[0], x[1], x[2] };
   const SymTensor oldMetric = state.MetricRef(p);
   for (const double step : { 1.0, 0.5, 0.25 })
@@ -126,10 +152,13 @@ bool Smooth(RemeshState& state, Index p)
     // Every tet must beat the old worst (the first that does not ends the
     // test), then be positive by the exact predicate.
     bool better = true;
+    double newWorst = 8.0;
     for (const Index t : ball)
     {
       const Index* v = mesh.Tet(t);
-      if (!(state.QualityCubed(v[0], v[1], v[2], v[3]) > oldWorst) ||
+      const double q3 = state.QualityCubed(v[0], v[1], v[2], v[3]);
+      newWorst = std::min(newWorst, q3);
+      if (!(q3 > oldWorst) ||
         Orient3d(mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]),
           mesh.PointPtr(v[3])) <= 0)
       {
@@ -137,6 +166,8 @@ bool Smooth(RemeshState& state, Index p)
         break;
       }
     }
+    if (better && !(newWorst > clearBar))
+      better = WorstDeviation(state, p, neighbours) < lengthBar;
     if (better)
     {
       state.BackgroundHint[p] = hint;

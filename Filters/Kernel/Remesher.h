@@ -77,6 +77,14 @@ struct RemeshOptions
   bool renumber = true;
   /// Split sweeps per pass (each inserts on the edges still too long).
   int splitSweeps = 8;
+  /// A smoothing move must raise the worst quality of the point's ball; one
+  /// that raises it by less than this fraction is kept only if it also lowers
+  /// the point's worst length deviation, max |l - 1/l| over its edges, by the
+  /// fraction smoothLengthGain. With 0 and 0 every gain counts, and most
+  /// points of an adapted mesh kept moving by tiny steps in every pass: a
+  /// re-adaptation took about twice as long (Documentation/Benchmarks.md).
+  double smoothQualityGain = 0.001;
+  double smoothLengthGain = 0.0015;
 };
 
 /// Operation counts of one pass.

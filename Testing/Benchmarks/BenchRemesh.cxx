@@ -96,6 +96,10 @@ int main(int argc, char** argv)
         options.badQuality = value;
       else if (name == "swapSurface")
         options.swapSurface = value != 0;
+      else if (name == "smoothQualityGain")
+        options.smoothQualityGain = value;
+      else if (name == "smoothLengthGain")
+        options.smoothLengthGain = value;
       else if (name == "maxCavityTets")
         options.maxCavityTets = static_cast<int>(value);
       else

@@ -248,3 +248,25 @@ TEST(Remesher, GradationBoundsTheSizeGrowth)
   EXPECT_GT(graded.Metric(61)[XX], 10.0 * mesh.Metric(61)[XX]);
   EXPECT_EQ(graded.Metric(62)[XX], mesh.Metric(62)[XX]);
 }
+
+TEST(Remesher, ReadaptingSettlesTheSmoothing)
+{
+  // Moves of ever smaller gains kept many points of an adapted mesh moving
+  // in every pass; with the margin (RemeshOptions::smoothQualityGain) fewer
+  // points move in each pass of a re-adaptation.
+  TetMesh mesh = MakeCubeMesh(3);
+  SetUniformMetric(mesh, 0.12);
+  ASSERT_TRUE(Remesh(mesh).ok);
+  SetUniformMetric(mesh, 0.12);
+  const RemeshResult again = Remesh(mesh);
+  ASSERT_TRUE(again.ok);
+  EXPECT_TRUE(Report(mesh).IsValid());
+  ASSERT_GE(again.passes.size(), 2u);
+  std::int64_t moves = 0;
+  for (std::size_t i = 1; i < again.passes.size(); ++i)
+    moves += again.passes[i].moves;
+  const double perPass = double(moves) / double(again.passes.size() - 1);
+  EXPECT_LT(perPass, 0.25 * mesh.NumberOfPoints()) // 38 % a pass without the margin, 18 % with
+    << again.passes.size() << " passes, " << moves << " moves after the first, "
+    << mesh.NumberOfPoints() << " points";
+}
