@@ -240,6 +240,10 @@ std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow)
     for (const auto& e : edges)
     {
       const Index a = v[TetEdges[e.second][0]], b = v[TetEdges[e.second][1]];
+      // Both ways see the balls of a and b only: not asked again until they
+      // change (a poor tet that no collapse helps stays poor for many passes).
+      if (state.KnownRefused(state.BadCollapseRefused, a, b))
+        continue;
       if (Collapse(state, a, b, CollapseGoal::BadTet) ||
         Collapse(state, b, a, CollapseGoal::BadTet))
       {
@@ -247,6 +251,7 @@ std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow)
         ++applied;
         break;
       }
+      state.NoteRefused(state.BadCollapseRefused, a, b);
     }
   }
   return applied;

@@ -391,7 +391,7 @@ void RemeshState::NoteRefused(RefusedEdges& edges, Index a, Index b)
 
 void RemeshState::PruneRefused()
 {
-  for (RefusedEdges* edges : { &this->SplitRefused, &this->CollapseRefused })
+  for (RefusedEdges* edges : { &this->SplitRefused, &this->CollapseRefused, &this->BadCollapseRefused })
     edges->Prune([this](Index a, Index b, std::int64_t refused)
       {
         return refused >= std::max(this->PointChange[a], this->PointChange[b]) &&
@@ -474,7 +474,8 @@ void RemeshState::Renumber()
   this->PointMark.resize(static_cast<std::size_t>(kept), 0u);
   this->Features.Renumber(oldToNew, kept);
   this->PoorBallRefused.Clear(); // its point lists would need renaming; they are only asked again
-  for (EdgeMemo* edges : { &this->SplitRefused, &this->CollapseRefused, &this->FrozenEdges })
+  for (EdgeMemo* edges :
+    { &this->SplitRefused, &this->CollapseRefused, &this->BadCollapseRefused, &this->FrozenEdges })
     edges->Prune([&oldToNew](Index& a, Index& b, std::int64_t) {
       a = oldToNew[a];
       b = oldToNew[b];

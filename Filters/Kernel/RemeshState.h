@@ -71,6 +71,9 @@ public:
   /// tet nor next to a moved point, so the operator does not ask again.
   using RefusedEdges = EdgeMemo;
   RefusedEdges SplitRefused, CollapseRefused;
+  /// The bad-tet collapses refused both ways (CollapseBadTets): the same
+  /// balls decide them, but not the same rule as a short edge's.
+  RefusedEdges BadCollapseRefused;
   bool KnownRefused(const RefusedEdges& edges, Index a, Index b) const;
   void NoteRefused(RefusedEdges& edges, Index a, Index b);
   /// Drops the refusals whose edge has changed since (at each pass).
