@@ -253,20 +253,28 @@ TEST(Remesher, ReadaptingSettlesTheSmoothing)
 {
   // Moves of ever smaller gains kept many points of an adapted mesh moving
   // in every pass; with the margin (RemeshOptions::smoothQualityGain) fewer
-  // points move in each pass of a re-adaptation.
-  TetMesh mesh = MakeCubeMesh(3);
-  SetUniformMetric(mesh, 0.12);
-  ASSERT_TRUE(Remesh(mesh).ok);
-  SetUniformMetric(mesh, 0.12);
-  const RemeshResult again = Remesh(mesh);
-  ASSERT_TRUE(again.ok);
-  EXPECT_TRUE(Report(mesh).IsValid());
-  ASSERT_GE(again.passes.size(), 2u);
-  std::int64_t moves = 0;
-  for (std::size_t i = 1; i < again.passes.size(); ++i)
-    moves += again.passes[i].moves;
-  const double perPass = double(moves) / double(again.passes.size() - 1);
-  EXPECT_LT(perPass, 0.25 * mesh.NumberOfPoints()) // 38 % a pass without the margin, 18 % with
-    << again.passes.size() << " passes, " << moves << " moves after the first, "
-    << mesh.NumberOfPoints() << " points";
+  // points move in each pass of a re-adaptation. The mean moves per pass
+  // after the first, as a fraction of the points, without and with it.
+  double moved[2] = { 0.0, 0.0 };
+  for (int margin = 0; margin < 2; ++margin)
+  {
+    RemeshOptions options;
+    if (margin == 0)
+      options.smoothQualityGain = options.smoothLengthGain = 0.0;
+    TetMesh mesh = MakeCubeMesh(3);
+    SetUniformMetric(mesh, 0.12);
+    ASSERT_TRUE(Remesh(mesh, options).ok);
+    SetUniformMetric(mesh, 0.12);
+    const RemeshResult again = Remesh(mesh, options);
+    ASSERT_TRUE(again.ok);
+    EXPECT_TRUE(Report(mesh).IsValid());
+    ASSERT_GE(again.passes.size(), 2u);
+    std::int64_t moves = 0;
+    for (std::size_t i = 1; i < again.passes.size(); ++i)
+      moves += again.passes[i].moves;
+    moved[margin] = double(moves) / double(again.passes.size() - 1) / mesh.NumberOfPoints();
+  }
+  // 38 % a pass without the margin, 18 % with it.
+  EXPECT_LT(moved[1], 0.25) << "with the margin";
+  EXPECT_LT(moved[1], 0.6 * moved[0]) << "without " << moved[0] << ", with " << moved[1];
 }
