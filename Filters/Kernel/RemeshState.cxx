@@ -391,7 +391,8 @@ void RemeshState::NoteRefused(RefusedEdges& edges, Index a, Index b)
 
 void RemeshState::PruneRefused()
 {
-  for (RefusedEdges* edges : { &this->SplitRefused, &this->CollapseRefused, &this->BadCollapseRefused })
+  for (RefusedEdges* edges :
+    { &this->SplitRefused, &this->CollapseRefused, &this->BadCollapseRefused })
     edges->Prune([this](Index a, Index b, std::int64_t refused)
       {
         return refused >= std::max(this->PointChange[a], this->PointChange[b]) &&
