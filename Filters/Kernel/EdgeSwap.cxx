@@ -299,15 +299,17 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
     if (!mesh.IsTetAlive(t))
       continue;
     // A tet below badQuality is a candidate even where nothing was touched
-    // lately: a move next to it may have opened a swap (the memo, exact on
-    // the points' changes, keeps it from being solved again for nothing).
+    // lately: a move next to it may have opened a swap. (A memo of refused
+    // tets, exact on the points' changes, skipped none of the 2.3 M
+    // candidates of the speed case's passes, nor more than 5 a pass when
+    // re-adapting: candidates are the tets touched lately, hence changed.)
     const double q = state.TetQuality(t);
     // So is a tet left to the next level (TetIsActive is false there): its
     // shells reach the finished tets beside it (leaving those too gave the
     // 1.5 M-tet loop a slower slowest part and edges up to 2.15 against 1.99).
-    if (q >= qualityBelow || (q >= state.Options.badQuality && !state.TetIsActive(t)) ||
-      state.SwapKnownRefused(t))
+    if (q >= qualityBelow || (q >= state.Options.badQuality && !state.TetIsActive(t)))
       continue;
+    ++state.Counts.swapCandidates;
     bool done = false;
     for (int e = 0; e < 6 && !done; ++e)
     {
@@ -315,6 +317,7 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
       const Index a = v[TetEdges[e][0]], b = v[TetEdges[e][1]];
       if (state.KnownRefused(refusedEdges, a, b))
         continue;
+      ++state.Counts.swapEdgesTried;
       done = SwapEdge(state, solver, a, b, t);
       if (!done && state.Options.swapSurface)
         done = SwapSurfaceEdge(state, solver, a, b, t);
@@ -332,8 +335,6 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
       ++state.Counts.swaps;
       ++applied;
     }
-    else
-      state.NoteSwapRefused(t);
   }
   return applied;
 }

@@ -177,8 +177,6 @@ void RemeshState::TetChanged(Index t)
     this->TetQualitiesCubed[i] = UnknownQuality;
   if (i < this->TetLengthFlags.size())
     this->TetLengthFlags[i] = 0;
-  if (i < this->SwapRefusedTets.size())
-    this->SwapRefusedTets[i] = -1;
 }
 
 void RemeshState::NoteTetLengths(Index t, LengthFlag flag)
@@ -187,25 +185,6 @@ void RemeshState::NoteTetLengths(Index t, LengthFlag flag)
   if (i >= this->TetLengthFlags.size())
     this->TetLengthFlags.resize(i + 1, 0);
   this->TetLengthFlags[i] |= flag;
-}
-
-bool RemeshState::SwapKnownRefused(Index t) const
-{
-  const std::size_t i = static_cast<std::size_t>(t);
-  if (i >= this->SwapRefusedTets.size() || this->SwapRefusedTets[i] < 0)
-    return false;
-  const Index* v = this->Mesh.Tet(t);
-  const std::int64_t changed = std::max(std::max(this->PointChange[v[0]], this->PointChange[v[1]]),
-    std::max(this->PointChange[v[2]], this->PointChange[v[3]]));
-  return this->SwapRefusedTets[i] >= changed;
-}
-
-void RemeshState::NoteSwapRefused(Index t)
-{
-  const std::size_t i = static_cast<std::size_t>(t);
-  if (i >= this->SwapRefusedTets.size())
-    this->SwapRefusedTets.resize(i + 1, -1);
-  this->SwapRefusedTets[i] = this->ChangeCount;
 }
 
 void RemeshState::NoteSmoothRefused(Index p)
@@ -441,7 +420,6 @@ void RemeshState::Reserve(std::size_t tets, std::size_t points)
   this->TetQualities.reserve(tets);
   this->TetQualitiesCubed.reserve(tets);
   this->TetLengthFlags.reserve(tets);
-  this->SwapRefusedTets.reserve(tets);
   this->TetMark.reserve(tets);
   this->Cavity.Reserve(tets, points);
 }
@@ -491,7 +469,6 @@ void RemeshState::Renumber()
   PermuteValues(this->TetQualities, tetOrder, UnknownQuality);
   PermuteValues(this->TetQualitiesCubed, tetOrder, UnknownQuality);
   PermuteValues(this->TetLengthFlags, tetOrder, std::uint8_t(0));
-  PermuteValues(this->SwapRefusedTets, tetOrder, std::int64_t(-1));
   std::fill(this->TetMark.begin(), this->TetMark.end(), 0u);
   this->TetMark.resize(tetOrder.size(), 0u);
   mesh.PermuteTets(tetOrder);

@@ -163,12 +163,9 @@ public:
       (this->TetLengthFlags[t] & flag) != 0;
   }
   void NoteTetLengths(Index t, LengthFlag flag);
-  /// Per tet, the change count when every swap of it (its edges, its faces)
-  /// was refused; per point, the change count when its smoothing was refused.
-  /// Both tests see only the tet's (the point's) vertices and their balls, so
-  /// the answer holds while no vertex has changed since (PointChange).
-  bool SwapKnownRefused(Index t) const;
-  void NoteSwapRefused(Index t);
+  /// Per point, the change count when its smoothing was refused. The test
+  /// sees only the point's ball, so the answer holds while PointChange[p] has
+  /// not moved on (its own moves, its neighbours' and new tets around it).
   bool SmoothKnownRefused(Index p) const
   {
     return static_cast<std::size_t>(p) < this->SmoothRefused.size() &&
@@ -250,7 +247,7 @@ private:
   void RebuildPointTets();
   bool AnyCut = false; // some point is on a cut (Start)
   std::vector<std::uint8_t> TetLengthFlags;
-  std::vector<std::int64_t> SwapRefusedTets, SmoothRefused;
+  std::vector<std::int64_t> SmoothRefused;
   std::vector<std::uint32_t> TetMark;
   std::uint32_t TetStamp = 0;
   std::uint32_t NextTetStamp();

@@ -129,7 +129,8 @@ std::string FormatPassCounts(const RemeshPassCounts& c)
        << " surface splits, " << c.collapses << " collapses, " << c.swaps << " swaps, " << c.moves
        << " moves, " << c.refused << " refused, " << c.tets << " tets, " << c.seconds
        << " s (split " << c.splitSeconds << ", collapse " << c.collapseSeconds << ", swap "
-       << c.swapSeconds << ", smooth " << c.smoothSeconds << ")";
+       << c.swapSeconds << ", smooth " << c.smoothSeconds << "); swap sweep: " << c.swapCandidates
+       << " candidate tets, " << c.swapEdgesTried << " edges tried";
   return line.str();
 }
 

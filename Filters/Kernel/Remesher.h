@@ -98,6 +98,9 @@ struct RemeshPassCounts
   std::int64_t swaps = 0;   // edge swaps (3-2 included) and face swaps 2-3
   std::int64_t moves = 0;   // points moved by smoothing
   std::int64_t refused = 0; // operations tried and refused (validity or quality)
+  /// The swap sweep's work: the tets below swapQuality it tried, and the
+  /// edges whose shell it reconnected or tried to.
+  std::int64_t swapCandidates = 0, swapEdgesTried = 0;
   Index tets = 0;           // live tets after the pass
   double seconds = 0.0;
   /// Of which each sweep (the bad-tet collapse counts with collapses).

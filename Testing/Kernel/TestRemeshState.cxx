@@ -92,7 +92,7 @@ TEST(RemeshState, RenumberKeepsTheMeshAndItsStateAndDropsRemovedPoints)
   // An unused point marked removed, as a collapse leaves it.
   const Index removed = mesh.AddPoint({ 0.5, 0.5, 0.5001 });
   state.NotePoint(removed, PointKind::Removed, 0);
-  // Memos on an edge and on a tet, identified by coordinates.
+  // A memo on an edge and a flag on a tet, identified by coordinates.
   const Index t0 = 17;
   const Index a = mesh.Tet(t0)[0], b = mesh.Tet(t0)[1];
   const Coords xa = mesh.Point(a), xb = mesh.Point(b);
@@ -101,9 +101,9 @@ TEST(RemeshState, RenumberKeepsTheMeshAndItsStateAndDropsRemovedPoints)
     tetCoords[k] = mesh.Point(mesh.Tet(t0)[k]);
   std::sort(tetCoords.begin(), tetCoords.end());
   state.NoteRefused(state.SplitRefused, a, b);
-  state.NoteSwapRefused(t0);
+  state.NoteTetLengths(t0, RemeshState::NoLongEdge);
   ASSERT_TRUE(state.KnownRefused(state.SplitRefused, a, b));
-  ASSERT_TRUE(state.SwapKnownRefused(t0));
+  ASSERT_TRUE(state.TetLengthsKnown(t0, RemeshState::NoLongEdge));
   const Index points = mesh.NumberOfPoints();
 
   state.Renumber();
@@ -135,7 +135,7 @@ TEST(RemeshState, RenumberKeepsTheMeshAndItsStateAndDropsRemovedPoints)
       const Index* v = mesh.Triangle(s);
       EXPECT_EQ(state.TriangleOn(v[2], v[0], v[1]), s) << "triangle " << s;
     }
-  // The memos follow their edge and their tet.
+  // The memo follows its edge, the flag its tet.
   const std::map<Coords, Index> ids = PointIds(mesh);
   EXPECT_TRUE(state.KnownRefused(state.SplitRefused, ids.at(xa), ids.at(xb)));
   Index memoTet = InvalidIndex;
@@ -149,8 +149,8 @@ TEST(RemeshState, RenumberKeepsTheMeshAndItsStateAndDropsRemovedPoints)
       memoTet = t;
   }
   ASSERT_NE(memoTet, InvalidIndex);
-  EXPECT_TRUE(state.SwapKnownRefused(memoTet));
-  EXPECT_FALSE(state.SwapKnownRefused(memoTet == 0 ? 1 : 0));
+  EXPECT_TRUE(state.TetLengthsKnown(memoTet, RemeshState::NoLongEdge));
+  EXPECT_FALSE(state.TetLengthsKnown(memoTet == 0 ? 1 : 0, RemeshState::NoLongEdge));
 }
 
 TEST(RemeshState, FrozenEdgesAreTheConstrainedTrianglesEdgesBeforeAndAfterRenumbering)

@@ -93,7 +93,14 @@ TEST(Remesher, UniformMetricGivesUnitEdgesAndKeepsTheCube)
     EXPECT_GE(std::min({ c.splitSeconds, c.collapseSeconds, c.swapSeconds, c.smoothSeconds }), 0.0);
     EXPECT_GT(c.splitSeconds, 0.0);
     EXPECT_LE(sweeps, c.seconds) << FormatPassCounts(c);
+    // The swap sweep's counts nest: a swap needs a candidate tet, and a tet
+    // tries at most its six edges.
+    EXPECT_LE(c.swaps, c.swapCandidates) << FormatPassCounts(c);
+    EXPECT_LE(c.swapEdgesTried, 6 * c.swapCandidates) << FormatPassCounts(c);
   }
+  // A cube this coarse for the metric has poor tets to swap in its first pass.
+  EXPECT_GT(result.passes.front().swapCandidates, 0);
+  EXPECT_GT(result.passes.front().swapEdgesTried, 0);
 }
 
 TEST(Remesher, AnisotropicMetricStaysValid)
