@@ -299,10 +299,9 @@ std::int64_t SwapEdgesAndFaces(RemeshState& state, double qualityBelow)
     if (!mesh.IsTetAlive(t))
       continue;
     // A tet below badQuality is a candidate even where nothing was touched
-    // lately: a move next to it may have opened a swap. (A memo of refused
-    // tets, exact on the points' changes, skipped none of the 2.3 M
-    // candidates of the speed case's passes, nor more than 5 a pass when
-    // re-adapting: candidates are the tets touched lately, hence changed.)
+    // lately: a move next to it may have opened a swap. (No memo of refused
+    // tets: candidates are the tets touched lately, hence changed, and one
+    // skipped almost none; Documentation/Benchmarks.md.)
     const double q = state.TetQuality(t);
     // So is a tet left to the next level (TetIsActive is false there): its
     // shells reach the finished tets beside it (leaving those too gave the
