@@ -27,7 +27,8 @@ constexpr int MaxIdlePasses = 3;
 /// fraction of the flows (which halves at each undo).
 constexpr double UndoStep = 0.5;
 /// A pass aims at parts below mean * (1 + CapShare * (tolerance - 1)): the
-/// rest of the tolerance absorbs what the fronts miss.
+/// rest of the tolerance absorbs what the fronts miss, and is the room the
+/// last smoothing fills.
 constexpr double CapShare = 0.5;
 /// A pair of parts that carried less than half its flow has its conductance
 /// scaled by what it carried (at least by this), so the next pass routes the
@@ -161,6 +162,7 @@ private:
   std::vector<int> Group;                   // per part: its group of parts linked by faces
   std::vector<double> Mean;                 // per part: the mean work of its group
   std::vector<double> Cap;                  // per part: what it may hold at the end of a pass
+  std::vector<double> Limit;                // per part: what it may hold at the end (mean * tolerance)
   std::vector<double> Target;               // per part: what this pass aims at
   std::vector<std::pair<Index, int>> Log;   // every move kept: tet, part it left
   double Budget = 0.0;                      // work that may still move (MaxMovedPerExcess)
@@ -405,8 +407,12 @@ void Balancer::SetGroups(const PartGraph& g, double tolerance)
     ++groups;
   }
   this->Cap.resize(this->Parts);
+  this->Limit.resize(this->Parts);
   for (int p = 0; p < this->Parts; ++p)
+  {
     this->Cap[p] = this->Mean[p] * (1.0 + CapShare * (tolerance - 1.0));
+    this->Limit[p] = this->Mean[p] * tolerance;
+  }
 }
 
 /// The pass's targets: a part over its cap is brought down to it, and the
@@ -678,15 +684,29 @@ void Balancer::Undo(std::size_t size, const std::vector<double>& partWork, Balan
 
 /// Last, the fronts' ragged edges: a boundary tet with more faces on a
 /// neighbouring part than on its own joins it (the interface loses faces)
-/// if that part stays under its cap and its own part stays connected. Each
-/// move removes faces, so this ends; its front is the moved tets' neighbours.
+/// if that part stays within the tolerance and its own part stays connected.
+/// The limit is the tolerance, not the lower cap the passes aim at: that
+/// room takes a few percent more faces off (Documentation/Benchmarks.md).
+/// Each move removes faces, so this ends; its front is the moved tets'
+/// neighbours, and then the tets that found no room: a part gets room when
+/// its own tets leave, so they are visited again while moves go on.
 void Balancer::Smooth(BalanceStats& stats)
 {
-  std::vector<Index> queue;
+  std::vector<Index> queue, waiting;
   for (const std::vector<Index>& list : this->Boundary)
     queue.insert(queue.end(), list.begin(), list.end());
-  for (std::size_t head = 0; head < queue.size(); ++head)
+  Index moves = 0, movesAtRound = 0;
+  for (std::size_t head = 0;; ++head)
   {
+    if (head == queue.size())
+    {
+      if (waiting.empty() || moves == movesAtRound)
+        break;
+      queue.swap(waiting);
+      waiting.clear();
+      head = 0;
+      movesAtRound = moves;
+    }
     const Index t = queue[head];
     const int p = this->Part[t];
     int part[4], faces[4], count = 0, own = 0;
@@ -712,10 +732,17 @@ void Balancer::Smooth(BalanceStats& stats)
       if (faces[k] > own && (best < 0 || faces[k] > faces[best] ||
                               (faces[k] == faces[best] && part[k] < part[best])))
         best = k;
-    if (best < 0 || this->PartWork[part[best]] + this->Work(t) > this->Cap[part[best]] ||
-      !this->CanLeave(t, p))
+    if (best < 0)
+      continue;
+    if (this->PartWork[part[best]] + this->Work(t) > this->Limit[part[best]])
+    {
+      waiting.push_back(t);
+      continue;
+    }
+    if (!this->CanLeave(t, p))
       continue;
     const int q = part[best];
+    ++moves;
     this->Part[t] = q;
     this->PartWork[p] -= this->Work(t);
     this->PartWork[q] += this->Work(t);

@@ -51,7 +51,8 @@ struct BalanceStats
  * one sends half the flows), interfaces that could not carry their flow are
  * weighted down for the next passes, and the moved work is bounded (6 times
  * the work over the caps at the start). Last, tets left with more faces on
- * a neighbouring part than on their own join it if it has room.
+ * a neighbouring part than on their own join it if it stays within the
+ * tolerance (the passes aim lower, to leave that room).
  *
  * A tet moves only to a part it touches by a face, and only if its part
  * stays connected without it: its neighbours in that part are linked around

@@ -126,7 +126,8 @@ void ExpectBalanced(const TetMesh& mesh, int parts, PartitionMethod method)
 
 // Levels 2 and 3 of §2.4 on a cube: the correction leaves BFS with restart
 // 1.2-1.7 off the mean there (whole pockets join a neighbour); one pass
-// brings every part within 1.02 (to about 1.01, the pass's cap).
+// brings every part within 1.02 (the pass aims at 1.01, and the last
+// smoothing fills the rest of the tolerance).
 TEST(PartitionBalance, RestartedFrontsOnInterfaceMeshes)
 {
   for (const int parts : { 8, 16, 32, 64 })
@@ -325,4 +326,46 @@ TEST(PartitionBalance, BadInputThrows)
   std::vector<int> half(noAdjacency.TetCapacity(), 0);
   half[0] = 1;
   EXPECT_THROW(BalanceParts(noAdjacency, UnitWork(noAdjacency), 2, half), std::invalid_argument);
+}
+
+// The last smoothing fills the room up to the tolerance: after balancing, no
+// tet with one face on its own part (a leaf, whose leaving cannot split it)
+// and more on another part is left where that part has room for it.
+TEST(PartitionBalance, NoRaggedLeafWhereTheToleranceHasRoom)
+{
+  for (const int parts : { 8, 16, 32, 64 })
+    for (const int level : { 2, 3 })
+    {
+      const TetMesh mesh = LevelMesh(26, parts, level);
+      const std::vector<double> work = UnitWork(mesh);
+      std::vector<int> part = Corrected(mesh, work, parts, PartitionMethod::BFSRestart);
+      BalanceStats stats;
+      BalanceParts(mesh, work, parts, part, DefaultBalanceTolerance, &stats);
+      ASSERT_GT(stats.movedTets, 0) << "the smoothing runs only after a balancing pass";
+      const std::vector<double> w = PartWork(mesh, part, work, parts);
+      const double limit =
+        DefaultBalanceTolerance * std::accumulate(w.begin(), w.end(), 0.0) / parts;
+      int ragged = 0;
+      for (Index t = 0; t < mesh.TetCapacity(); ++t)
+      {
+        int own = 0, faces[4] = {}, other[4] = { -1, -1, -1, -1 };
+        for (int f = 0; f < 4; ++f)
+        {
+          const Index n = mesh.NeighborTet(t, f);
+          if (n == InvalidIndex)
+            continue;
+          own += part[n] == part[t];
+          for (int k = 0; k < 4 && part[n] != part[t]; ++k)
+            if (other[k] == part[n] || other[k] < 0)
+            {
+              other[k] = part[n];
+              ++faces[k];
+              break;
+            }
+        }
+        for (int k = 0; k < 4 && other[k] >= 0; ++k)
+          ragged += own == 1 && faces[k] > 1 && w[other[k]] + 1.0 <= limit;
+      }
+      EXPECT_EQ(ragged, 0) << parts << " parts, level " << level;
+    }
 }
