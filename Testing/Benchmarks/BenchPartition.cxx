@@ -2,10 +2,14 @@
 // million tets split into 64 parts at levels 1 (Hilbert), 2 and 3 (BFS with
 // restart on the interface of the previous level), then the interface faces
 // of 8 parts of an anisotropic case for each method. With METIS found at
-// configure time, METIS_PartGraphKway on the dual graph is measured as well.
+// configure time, METIS_PartGraphKway on the dual graph is measured as well,
+// alone ("METIS": its parts may be disconnected) and followed by the same
+// correction and balancing as our cuts ("METIS+corr": connected parts).
 //
 // Usage: BenchPartition [--n=119] [--parts=64] [--runs=3] [--aniso-n=40]
-//          [--aniso-parts=8] [--metis-runs=1]
+//          [--aniso-parts=8] [--metis-runs=1] [--shrink-n=24] [--shrink-parts=32]
+// The last table (Figure 1) follows a cube of --shrink-n into --shrink-parts
+// parts through up to 6 levels; a size of 0 skips a table.
 // Times are medians of `runs` runs (METIS: of `metis-runs`), single-threaded;
 // "first" is the first run's, which also touches the result's fresh memory
 // (later runs reuse it, as a caller that keeps its PartitionResult does).
@@ -192,9 +196,15 @@ bool MetisPartition(const TetMesh& mesh, const std::vector<double>& work, int pa
   return status == METIS_OK;
 }
 
-Row RunMetis(const TetMesh& mesh, const std::vector<double>& work, int parts, int runs)
+/// METIS, then what PartitionTets does after its cut (the §2.3 correction and
+/// BalanceParts) on METIS's parts, so that it is compared with our methods
+/// under the same rule: connected parts within 1.02 of the mean. `row` gets
+/// METIS's own figures, `connected` those after the correction and balancing,
+/// whose time is METIS's median plus theirs (one run: they are cheap).
+void RunMetis(const TetMesh& mesh, const std::vector<double>& work, int parts, int runs,
+  Row& row, Row& connected)
 {
-  Row row;
+  row = Row();
   row.method = "METIS";
   std::vector<int> part;
   row.seconds = MedianSeconds(
@@ -211,7 +221,29 @@ Row RunMetis(const TetMesh& mesh, const std::vector<double>& work, int parts, in
   row.componentsAfter = std::accumulate(components.begin(), components.end(), 0);
   row.componentsBefore = row.componentsAfter; // no correction
   row.maxAfter = *std::max_element(components.begin(), components.end());
-  return row;
+
+  connected = Row();
+  connected.method = "METIS+corr";
+  const auto start = Clock::now();
+  std::vector<int> before, after;
+  CorrectComponents(mesh, work, parts, part, before, after);
+  std::vector<int> balanced = part;
+  std::vector<double> partWork = PartWork(balanced, work, parts);
+  const double correctedImbalance = Imbalance(partWork);
+  BalanceStats stats;
+  BalanceParts(mesh, work.data(), parts, balanced, partWork, DefaultBalanceTolerance, &stats);
+  const double own = Elapsed(start);
+  connected.seconds = row.seconds + own;
+  connected.firstSeconds = row.firstSeconds + own;
+  Summarise(mesh, work, parts, balanced, connected);
+  const std::vector<std::int64_t> faces = CountInterfaceFaces(mesh, part, parts);
+  connected.correctedFaces = std::accumulate(faces.begin(), faces.end(), std::int64_t(0)) / 2;
+  connected.cutImbalance = row.imbalance;
+  connected.correctedImbalance = correctedImbalance;
+  connected.passes = stats.passes;
+  connected.componentsBefore = std::accumulate(before.begin(), before.end(), 0);
+  connected.componentsAfter = std::accumulate(after.begin(), after.end(), 0);
+  connected.maxAfter = *std::max_element(after.begin(), after.end());
 }
 #endif
 
@@ -305,7 +337,12 @@ void RunLevels(int n, int parts, int runs, int metisRuns)
     PrintSteps(mesh, work, parts, chosen, runs);
 #ifdef PARAADAPT_HAVE_METIS
     if (metisRuns > 0)
-      PrintLevelRow(level, RunMetis(mesh, work, parts, metisRuns), false);
+    {
+      Row metis, connected;
+      RunMetis(mesh, work, parts, metisRuns, metis, connected);
+      PrintLevelRow(level, metis, false);
+      PrintLevelRow(level, connected, false);
+    }
 #else
     (void)metisRuns;
 #endif
@@ -318,6 +355,44 @@ void RunLevels(int n, int parts, int runs, int metisRuns)
       next.NumberOfTets(), completed.NumberOfTets(), Elapsed(start));
     mesh = std::move(next);
   }
+}
+
+/// The paper's Figure 1: a cube into `parts` parts, level by level (Hilbert at
+/// level 1, BFS with restart on each interface after), until the interface
+/// is empty or `maxLevels` is reached: how the next level's domain shrinks.
+void RunShrink(int n, int parts, int maxLevels)
+{
+  TetMesh mesh = MakeCubeMesh(n);
+  HilbertRenumber(mesh);
+  mesh.BuildAdjacency();
+  std::printf("\nFigure 1: cube n = %d (%d tets) into %d parts, unit work\n", n,
+    mesh.NumberOfTets(), parts);
+  std::printf("%-5s %-10s %10s %11s %12s %10s %8s %6s\n", "level", "method", "tets",
+    "iface faces", "completed", "next/this", "imb", "comps");
+  for (int level = 1; level <= maxLevels && mesh.NumberOfTets() > 0; ++level)
+  {
+    const PartitionMethod method =
+      level == 1 ? PartitionMethod::Hilbert : PartitionMethod::BFSRestart;
+    const std::vector<double> work(mesh.TetCapacity(), 1.0);
+    const int levelParts = std::min<Index>(parts, mesh.NumberOfTets());
+    PartitionResult result;
+    if (!PartitionTets(mesh, work, levelParts, method, result))
+    {
+      std::fprintf(stderr, "PartitionTets: %s\n", result.error.c_str());
+      std::exit(1);
+    }
+    Row row;
+    Summarise(mesh, work, levelParts, result.part, row);
+    TetMesh next, completed;
+    SplitByInterface(mesh, result.part, next, completed);
+    std::printf("%-5d %-10s %10d %11lld %12d %10.3f %8.4f %6d\n", level,
+      PartitionMethodName(method), mesh.NumberOfTets(), static_cast<long long>(row.faces),
+      completed.NumberOfTets(), double(next.NumberOfTets()) / mesh.NumberOfTets(),
+      row.imbalance,
+      std::accumulate(result.componentsAfter.begin(), result.componentsAfter.end(), 0));
+    mesh = std::move(next);
+  }
+  std::fflush(stdout);
 }
 
 void PrintFacesTable(const std::vector<Row>& rows, int parts)
@@ -362,7 +437,12 @@ void RunAnisotropic(int n, int parts, int runs, int metisRuns)
     rows.push_back(RunMethod(mesh, work, parts, method, runs, part));
 #ifdef PARAADAPT_HAVE_METIS
   if (metisRuns > 0)
-    rows.push_back(RunMetis(mesh, work, parts, std::max(metisRuns, runs)));
+  {
+    Row metis, connected;
+    RunMetis(mesh, work, parts, std::max(metisRuns, runs), metis, connected);
+    rows.push_back(metis);
+    rows.push_back(connected);
+  }
 #else
   (void)metisRuns;
 #endif
@@ -387,6 +467,8 @@ int main(int argc, char** argv)
   const int anisoN = IntOption(argc, argv, "--aniso-n", 40);
   const int anisoParts = IntOption(argc, argv, "--aniso-parts", 8);
   const int metisRuns = IntOption(argc, argv, "--metis-runs", 1);
+  const int shrinkN = IntOption(argc, argv, "--shrink-n", 24);
+  const int shrinkParts = IntOption(argc, argv, "--shrink-parts", 32);
 
   std::string load;
   std::getline(std::ifstream("/proc/loadavg"), load);
@@ -402,5 +484,7 @@ int main(int argc, char** argv)
     RunLevels(n, parts, runs, metisRuns);
   if (anisoN > 0)
     RunAnisotropic(anisoN, anisoParts, runs, metisRuns);
+  if (shrinkN > 0)
+    RunShrink(shrinkN, shrinkParts, 6);
   return 0;
 }
