@@ -7,21 +7,27 @@ namespace paraadapt
 {
 namespace
 {
-constexpr int DigitBits = 8;
-constexpr int Digits = 1 << DigitBits;
-constexpr int Rounds = 3 * 64 / DigitBits;
+/// The first round reads 16 bits of the key, the later ones 8: a histogram of
+/// 65536 sums (512 KB) still fits in cache, and after it only the elements of
+/// the few buckets that straddle a part boundary (about parts / 65536 of
+/// them on a spread-out key) are looked at again.
+constexpr int FirstBits = 16;
+constexpr int LaterBits = 8;
+constexpr int KeyBits = 3 * 64;
 
-int Digit(const OrderKey& key, int round)
+/// Bits [position, position + bits) of the key, counted from its most
+/// significant end; every digit lies within one word (64 is a multiple of both).
+int Digit(const OrderKey& key, int position, int bits)
 {
-  const int word = round / (64 / DigitBits);
-  const int shift = 64 - DigitBits * (1 + round % (64 / DigitBits));
-  return static_cast<int>((key[word] >> shift) & (Digits - 1));
+  const int shift = 64 - bits - position % 64;
+  return static_cast<int>((key[position / 64] >> shift) & ((std::uint64_t(1) << bits) - 1));
 }
 
-/// A bucket whose elements do not all fall in one part: what lies before it.
-struct OpenBucket
+/// An element not yet given a part, and the open bucket it is in.
+struct Pending
 {
-  std::int64_t before;
+  std::size_t element;
+  int bucket;
 };
 } // namespace
 
@@ -47,31 +53,44 @@ void CutOrderedWork(const std::vector<OrderKey>& keys, const std::vector<std::in
     return static_cast<int>(std::min<std::int64_t>(parts - 1, p));
   };
 
-  std::vector<OpenBucket> open = { { 0 } };
-  std::vector<int> bucketOf(n, 0); // open bucket of each unresolved element
-  std::vector<size_t> pending(n);
-  for (size_t i = 0; i < n; ++i)
+  // Open buckets by the work of all elements before them; round 0 has one,
+  // holding every element, which is then read directly (no pending list).
+  std::vector<std::int64_t> open = { 0 };
+  std::vector<Pending> pending, stillPending;
+  std::vector<std::int64_t> sums;
+  std::vector<int> decided, reopened;
+  for (int position = 0, round = 0; position < KeyBits && !open.empty(); ++round)
   {
-    pending[i] = i;
-  }
-  for (int round = 0; round < Rounds && !open.empty(); ++round)
-  {
-    std::vector<std::int64_t> sums(open.size() * Digits, 0);
-    for (size_t i : pending)
+    const int bits = round == 0 ? FirstBits : LaterBits;
+    const int digits = 1 << bits;
+    sums.assign(open.size() * digits, 0);
+    if (round == 0)
     {
-      sums[bucketOf[i] * Digits + Digit(keys[i], round)] += work[i];
+      for (size_t i = 0; i < n; ++i)
+      {
+        sums[Digit(keys[i], position, bits)] += work[i];
+      }
+    }
+    else
+    {
+      for (const Pending& e : pending)
+      {
+        sums[std::size_t(e.bucket) * digits + Digit(keys[e.element], position, bits)] +=
+          work[e.element];
+      }
     }
     reduce(sums);
     // Decide each sub-bucket: one part, or open again at the next round.
-    const bool last = round == Rounds - 1;
-    std::vector<int> decided(sums.size(), -1), reopened(sums.size(), -1);
-    std::vector<OpenBucket> next;
+    const bool last = position + bits >= KeyBits;
+    decided.assign(sums.size(), -1);
+    reopened.assign(sums.size(), -1);
+    std::vector<std::int64_t> next;
     for (size_t b = 0; b < open.size(); ++b)
     {
-      std::int64_t before = open[b].before;
-      for (int d = 0; d < Digits; ++d)
+      std::int64_t before = open[b];
+      for (int d = 0; d < digits; ++d)
       {
-        const std::int64_t s = sums[b * Digits + d];
+        const std::int64_t s = sums[b * digits + d];
         if (s == 0)
         {
           continue;
@@ -79,32 +98,44 @@ void CutOrderedWork(const std::vector<OrderKey>& keys, const std::vector<std::in
         const int lo = partAt(before), hi = partAt(before + s - 1);
         if (lo == hi || last)
         {
-          decided[b * Digits + d] = lo;
+          decided[b * digits + d] = lo;
         }
         else
         {
-          reopened[b * Digits + d] = static_cast<int>(next.size());
-          next.push_back({ before });
+          reopened[b * digits + d] = static_cast<int>(next.size());
+          next.push_back(before);
         }
         before += s;
       }
     }
-    std::vector<size_t> stillPending;
-    for (size_t i : pending)
-    {
-      const size_t slot = bucketOf[i] * Digits + Digit(keys[i], round);
+    stillPending.clear();
+    const auto settle = [&](size_t i, size_t slot) {
       if (decided[slot] >= 0)
       {
         part[i] = decided[slot];
       }
       else
       {
-        bucketOf[i] = reopened[slot];
-        stillPending.push_back(i);
+        stillPending.push_back({ i, reopened[slot] });
+      }
+    };
+    if (round == 0)
+    {
+      for (size_t i = 0; i < n; ++i)
+      {
+        settle(i, Digit(keys[i], position, bits));
+      }
+    }
+    else
+    {
+      for (const Pending& e : pending)
+      {
+        settle(e.element, std::size_t(e.bucket) * digits + Digit(keys[e.element], position, bits));
       }
     }
     pending.swap(stillPending);
     open.swap(next);
+    position += bits;
   }
 }
 

@@ -26,11 +26,13 @@ using AllReduceSum = std::function<void(std::vector<std::int64_t>& values)>;
  * runs of equal work, exactly as a serial walk over the sorted list.
  *
  * Nothing is sorted or moved. Work is summed per digit bucket of the keys
- * (8 bits at a time, most significant first), and only buckets that straddle a
- * part boundary are refined: at most 24 rounds, each one `reduce` of
- * (number of straddling buckets) x 256 integers, and each element is looked at
- * again only while its bucket straddles a boundary. The result is the same for
- * any distribution of the elements over processes.
+ * (16 bits in the first round, then 8 at a time, most significant first), and
+ * only buckets that straddle a part boundary are refined: at most 23 rounds,
+ * the first one `reduce` of 65536 integers, each later one of (number of
+ * straddling buckets) x 256, and each element is looked at again only while
+ * its bucket straddles a boundary (after the first round, about parts / 65536
+ * of the elements when the keys spread over the curve). The result is the
+ * same for any distribution of the elements over processes.
  *
  * Every process must call it (it is collective through `reduce`).
  */
