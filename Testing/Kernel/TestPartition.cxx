@@ -573,3 +573,47 @@ TEST(Partition, BreadthFirstCutsMoreFacesThanRestartedFronts)
   EXPECT_GT(total[PartitionMethod::BFS], total[PartitionMethod::BFSRestart]);
   EXPECT_GT(total[PartitionMethod::BFS], total[PartitionMethod::Hilbert]);
 }
+
+// LabelComponents against breadth-first walks: random labels (some negative)
+// on a cube with holes make hundreds of components. Same components, numbered
+// by their smallest tet; holes and negative labels get none.
+TEST(Partition, LabelComponentsMatchesBreadthFirstWalks)
+{
+  TetMesh mesh = MakeCubeMesh(7); // 2058 tets, in generation order
+  for (const Index t : { 5, 600, 601, 1500 })
+    mesh.RemoveTet(t);
+  mesh.BuildAdjacency();
+  std::uint32_t state = 12345;
+  std::vector<int> label(mesh.TetCapacity());
+  for (int& l : label)
+  {
+    state = state * 1664525u + 1013904223u;
+    l = static_cast<int>(state >> 29) % 4 - 1; // -1, 0, 1 or 2
+  }
+  std::vector<Index> component, front;
+  const Index count = LabelComponents(mesh, label, component, front);
+
+  std::vector<Index> expected(mesh.TetCapacity(), InvalidIndex);
+  Index walks = 0;
+  for (Index seed = 0; seed < mesh.TetCapacity(); ++seed)
+  {
+    if (!mesh.IsTetAlive(seed) || label[seed] < 0 || expected[seed] != InvalidIndex)
+      continue;
+    std::vector<Index> walk = { seed };
+    expected[seed] = walks;
+    for (std::size_t h = 0; h < walk.size(); ++h)
+      for (int f = 0; f < 4; ++f)
+      {
+        const Index n = mesh.NeighborTet(walk[h], f);
+        if (n != InvalidIndex && expected[n] == InvalidIndex && label[n] == label[seed])
+        {
+          expected[n] = walks;
+          walk.push_back(n);
+        }
+      }
+    ++walks;
+  }
+  EXPECT_GT(walks, 100);
+  EXPECT_EQ(count, walks);
+  EXPECT_EQ(component, expected);
+}
