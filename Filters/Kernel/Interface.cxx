@@ -62,11 +62,18 @@ void CopySurfaceTriangles(const TetMesh& mesh, const std::vector<Index>& newId,
   std::vector<Index> bucket(candidates.size()), cursor(offsets.begin(), offsets.end() - 1);
   for (Index i = 0; i < Index(candidates.size()); ++i)
     bucket[cursor[keys[i][0]]++] = i;
+  // Only a tet with three points on candidates can hold one as a face: the
+  // others (most tets: the candidates are a surface) cost four flag reads.
+  std::vector<char> onCandidate(std::size_t(np), 0);
+  for (const SortedTriple& k : keys)
+    onCandidate[k[0]] = onCandidate[k[1]] = onCandidate[k[2]] = 1;
 
   std::vector<char> onTetFace(candidates.size(), 0);
   for (Index t = 0; t < out.TetCapacity(); ++t)
   {
     const Index* v = out.Tet(t);
+    if (onCandidate[v[0]] + onCandidate[v[1]] + onCandidate[v[2]] + onCandidate[v[3]] < 3)
+      continue;
     for (int f = 0; f < 4; ++f)
     {
       const SortedTriple face = Sorted(v[TetMesh::FaceVertex(f, 0)],
@@ -140,12 +147,14 @@ namespace
 /// ExtractTets on a list: `oldTets` (ascending, live), `isKept(n)` for the
 /// neighbours, `keptPoints` the points they use in the old order and `newId`
 /// their new ids (InvalidIndex elsewhere), `candidates` as
-/// CopySurfaceTriangles takes them. Costs the kept tets, their points and
+/// CopySurfaceTriangles takes them; `newTet` (one per old tet slot) is
+/// scratch, written only at `oldTets`. Costs the kept tets, their points and
 /// the candidates.
 template <typename IsKept>
 TetMesh ExtractListed(const TetMesh& mesh, const std::vector<Index>& oldTets, IsKept isKept,
   const std::vector<Index>& keptPoints, const std::vector<Index>& newId,
-  const std::vector<Index>& candidates, int constrainedRef, const std::vector<char>* cutFaces)
+  const std::vector<Index>& candidates, int constrainedRef, const std::vector<char>* cutFaces,
+  std::vector<Index>& newTet)
 {
   TetMesh out;
   const Index count = static_cast<Index>(keptPoints.size());
@@ -164,12 +173,15 @@ TetMesh ExtractListed(const TetMesh& mesh, const std::vector<Index>& oldTets, Is
         mesh.metric.begin() + 6 * std::size_t(p), 6, out.metric.begin() + 6 * std::size_t(q));
     out.pointGlobalIds[q] = globalIds ? mesh.pointGlobalIds[p] : GlobalId(p);
   }
-  out.tetVertices.reserve(4 * oldTets.size());
-  out.tetRefs.reserve(oldTets.size());
-  for (const Index t : oldTets)
+  // Tets written in place (AddTet grows the arrays one tet at a time).
+  out.tetVertices.resize(4 * oldTets.size());
+  out.tetRefs.resize(oldTets.size());
+  for (std::size_t i = 0; i < oldTets.size(); ++i)
   {
-    const Index* v = mesh.Tet(t);
-    out.AddTet(newId[v[0]], newId[v[1]], newId[v[2]], newId[v[3]], mesh.tetRefs[t]);
+    const Index* v = mesh.Tet(oldTets[i]);
+    for (int k = 0; k < 4; ++k)
+      out.tetVertices[4 * i + k] = newId[v[k]];
+    out.tetRefs[i] = mesh.tetRefs[oldTets[i]];
   }
   CopySurfaceTriangles(mesh, newId, candidates, out);
 
@@ -188,7 +200,19 @@ TetMesh ExtractListed(const TetMesh& mesh, const std::vector<Index>& oldTets, Is
         v[TetMesh::FaceVertex(f, 2)], constrainedRef);
     }
   }
-  out.BuildAdjacency();
+  // The links, read off the old ones: a copied tet keeps its vertex order, so
+  // a face keeps its number on both sides. (Building them again by matching
+  // faces cost as much as the rest of the extraction.)
+  for (Index i = 0; i < Index(oldTets.size()); ++i)
+    newTet[oldTets[i]] = i;
+  out.tetNeighbors.assign(out.tetVertices.size(), InvalidIndex);
+  for (Index i = 0; i < Index(oldTets.size()); ++i)
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index link = mesh.tetNeighbors[4 * std::size_t(oldTets[i]) + f];
+      if (link != InvalidIndex && isKept(link >> 2))
+        out.tetNeighbors[4 * std::size_t(i) + f] = 4 * newTet[link >> 2] + (link & 3);
+    }
   return out;
 }
 } // namespace
@@ -216,8 +240,9 @@ TetMesh ExtractTets(const TetMesh& mesh, const std::vector<char>& keep,
     if (newId[v[0]] != InvalidIndex && newId[v[1]] != InvalidIndex && newId[v[2]] != InvalidIndex)
       candidates.push_back(s);
   }
+  std::vector<Index> newTet(std::size_t(nt), InvalidIndex);
   TetMesh out = ExtractListed(mesh, oldTet, [&keep](Index n) { return keep[n] != 0; }, keptPoints,
-    newId, candidates, constrainedRef, cutFaces);
+    newId, candidates, constrainedRef, cutFaces, newTet);
   if (oldTetOfNew)
     oldTetOfNew->swap(oldTet);
   return out;
@@ -262,6 +287,7 @@ std::vector<TetMesh> ExtractTetParts(
 
   std::vector<TetMesh> out(std::size_t(std::max(parts, 0)));
   std::vector<Index> newId(np, InvalidIndex), oldTets, keptPoints, candidates;
+  std::vector<Index> newTet(std::size_t(nt), InvalidIndex);
   for (int k = 0; k < parts; ++k)
   {
     oldTets.assign(tetsByPart.begin() + tetStart[k], tetsByPart.begin() + tetStart[k + 1]);
@@ -299,7 +325,7 @@ std::vector<TetMesh> ExtractTetParts(
       }
     std::sort(candidates.begin(), candidates.end()); // source order
     out[k] = ExtractListed(mesh, oldTets, [&part, k](Index n) { return part[n] == k; },
-      keptPoints, newId, candidates, constrainedRef, nullptr);
+      keptPoints, newId, candidates, constrainedRef, nullptr, newTet);
     for (const Index p : keptPoints)
       newId[p] = InvalidIndex;
   }
