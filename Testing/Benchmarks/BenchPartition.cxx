@@ -8,8 +8,11 @@
 //
 // Usage: BenchPartition [--n=119] [--parts=64] [--runs=3] [--aniso-n=40]
 //          [--aniso-parts=8] [--metis-runs=1] [--shrink-n=24] [--shrink-parts=32]
-// The last table (Figure 1) follows a cube of --shrink-n into --shrink-parts
-// parts through up to 6 levels; a size of 0 skips a table.
+//          [--steps-n=76]
+// The Figure 1 table follows a cube of --shrink-n into --shrink-parts parts
+// through up to 6 levels; the last lines time the kernel steps MeshPartition
+// runs on each rank's piece at level 1 under MPI (a cube of --steps-n, 2.6 M
+// tets, into --parts parts). A size of 0 skips a table.
 // Times are medians of `runs` runs (METIS: of `metis-runs`), single-threaded;
 // "first" is the first run's, which also touches the result's fresh memory
 // (later runs reuse it, as a caller that keeps its PartitionResult does).
@@ -21,6 +24,7 @@
 #include "Hilbert.h"
 #include "Interface.h"
 #include "MeshFixtures.h"
+#include "OrderedWorkCut.h"
 #include "Partition.h"
 #include "PartitionBalance.h"
 #include "Work.h"
@@ -37,6 +41,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <thread>
@@ -395,6 +400,55 @@ void RunShrink(int n, int parts, int maxLevels)
   std::fflush(stdout);
 }
 
+/// The kernel steps that MeshPartition runs on each rank's piece for level 1
+/// under MPI, on one process (the reductions are then the identity): the
+/// Hilbert keys of a mesh in generation order (as from a reader, not
+/// renumbered), the order keys of the tets, CutOrderedWork, LabelComponents
+/// of the cut (the distributed correction's first step) and the split of
+/// the interface. Medians of `runs`.
+void RunPieceSteps(int n, int parts, int runs)
+{
+  TetMesh mesh = MakeCubeMesh(n);
+  mesh.BuildAdjacency();
+  mesh.pointGlobalIds.resize(mesh.NumberOfPoints());
+  std::iota(mesh.pointGlobalIds.begin(), mesh.pointGlobalIds.end(), GlobalId(0));
+  double box[6] = { 0, 1, 0, 1, 0, 1 };
+  std::vector<std::uint64_t> keys;
+  std::vector<OrderKey> order;
+  const double keySeconds = MedianSeconds(runs, [&] {
+    keys = HilbertKeys(mesh.coords, box);
+    order.resize(mesh.TetCapacity());
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    {
+      const Index* v = mesh.Tet(t);
+      std::pair<std::uint64_t, GlobalId> first{ std::numeric_limits<std::uint64_t>::max(), 0 };
+      for (int k = 0; k < 4; ++k)
+        first = std::min(first, std::make_pair(keys[v[k]], mesh.pointGlobalIds[v[k]]));
+      order[t] = { first.first, std::uint64_t(first.second), std::uint64_t(t) };
+    }
+  });
+  const std::vector<std::int64_t> work(mesh.TetCapacity(), 1);
+  std::vector<int> part;
+  const double cutSeconds = MedianSeconds(
+    runs, [&] { CutOrderedWork(order, work, parts, [](std::vector<std::int64_t>&) {}, part); });
+  std::vector<Index> component, front;
+  Index components = 0;
+  const double labelSeconds =
+    MedianSeconds(runs, [&] { components = LabelComponents(mesh, part, component, front); });
+  TetMesh next, completed;
+  const double splitSeconds = MedianSeconds(runs, [&] {
+    next = TetMesh();
+    completed = TetMesh();
+    SplitByInterface(mesh, part, next, completed);
+  });
+  std::printf("\nPiece steps: cube n = %d (%d tets, generation order), %d parts, medians of %d\n"
+              "  Hilbert and order keys %.3f s, CutOrderedWork %.3f s, LabelComponents %.3f s "
+              "(%d components), SplitByInterface %.3f s (interface %d tets)\n",
+    n, mesh.NumberOfTets(), parts, runs, keySeconds, cutSeconds, labelSeconds, int(components),
+    splitSeconds, next.NumberOfTets());
+  std::fflush(stdout);
+}
+
 void PrintFacesTable(const std::vector<Row>& rows, int parts)
 {
   std::printf("%-10s", "method");
@@ -469,6 +523,7 @@ int main(int argc, char** argv)
   const int metisRuns = IntOption(argc, argv, "--metis-runs", 1);
   const int shrinkN = IntOption(argc, argv, "--shrink-n", 24);
   const int shrinkParts = IntOption(argc, argv, "--shrink-parts", 32);
+  const int stepsN = IntOption(argc, argv, "--steps-n", 76);
 
   std::string load;
   std::getline(std::ifstream("/proc/loadavg"), load);
@@ -486,5 +541,7 @@ int main(int argc, char** argv)
     RunAnisotropic(anisoN, anisoParts, runs, metisRuns);
   if (shrinkN > 0)
     RunShrink(shrinkN, shrinkParts, 6);
+  if (stepsN > 0)
+    RunPieceSteps(stepsN, parts, std::max(runs, 5));
   return 0;
 }
