@@ -19,6 +19,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -92,25 +93,21 @@ const char* CellTypeName(int type)
   }
 }
 
-bool ReadCells(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error,
-  std::vector<long long>* cellOfTet, std::vector<long long>* cellOfTriangle)
+/// The cells, read straight from the grid's arrays (types, offsets and
+/// connectivity of 32- or 64-bit storage, an int `ref` array if there is one):
+/// through vtkUnstructuredGrid's per-cell calls the conversion cost as much
+/// as the partition it fed. Errors: the first cell of another type (or of a
+/// size its type does not have), then the first naming a point that does not
+/// exist. The cell ids are appended to `cellOfTet` and `cellOfTriangle`.
+template <typename Id>
+bool CopyCells(const Id* offsets, const Id* connectivity, const unsigned char* types,
+  vtkIdType cellCount, vtkIdType numberOfPoints, vtkDataArray* refs, TetMesh& mesh,
+  std::string& error, std::vector<long long>* cellOfTet, std::vector<long long>* cellOfTriangle)
 {
-  vtkDataArray* refs = input->GetCellData()->GetArray(vtkParaAdaptMeshConverter::RefArrayName());
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  // Reserved once: growing these arrays tet by tet copies them again and again.
-  const size_t cellCount = static_cast<size_t>(input->GetNumberOfCells());
-  mesh.tetVertices.reserve(4 * cellCount);
-  mesh.tetRefs.reserve(cellCount);
-  if (cellOfTet)
+  size_t tets = 0;
+  for (vtkIdType c = 0; c < cellCount; ++c)
   {
-    cellOfTet->reserve(cellCount);
-  }
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  vtkCellArray* cells = input->GetCells();
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    const int type = input->GetCellType(c);
+    const int type = types[c];
     if (type != VTK_TETRA && type != VTK_TRIANGLE)
     {
       std::ostringstream s;
@@ -119,37 +116,100 @@ bool ReadCells(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error,
       error = s.str();
       return false;
     }
-    cells->GetCellAtId(c, npts, pts);
-    for (vtkIdType k = 0; k < npts; ++k)
+    const Id size = offsets[c + 1] - offsets[c];
+    if (size != (type == VTK_TETRA ? 4 : 3))
     {
-      if (pts[k] < 0 || pts[k] >= numberOfPoints)
-      {
-        error = "cell " + std::to_string(c) + " refers to point " + std::to_string(pts[k]) +
-          ", which does not exist";
-        return false;
-      }
+      error = "cell " + std::to_string(c) + " has " + std::to_string(size) +
+        " points, not as many as its type";
+      return false;
     }
-    const int ref = refs ? static_cast<int>(refs->GetComponent(c, 0)) : 0;
-    if (type == VTK_TETRA)
+    tets += type == VTK_TETRA;
+  }
+  for (Id i = offsets[0]; i < offsets[cellCount]; ++i)
+  {
+    if (connectivity[i] < 0 || connectivity[i] >= numberOfPoints)
     {
-      mesh.AddTet(static_cast<Index>(pts[0]), static_cast<Index>(pts[1]),
-        static_cast<Index>(pts[2]), static_cast<Index>(pts[3]), ref);
+      const vtkIdType c = std::upper_bound(offsets, offsets + cellCount + 1, i) - offsets - 1;
+      error = "cell " + std::to_string(c) + " refers to point " +
+        std::to_string(connectivity[i]) + ", which does not exist";
+      return false;
+    }
+  }
+  auto* intRefs = vtkAOSDataArrayTemplate<int>::SafeDownCast(refs);
+  const int* refValues =
+    intRefs && intRefs->GetNumberOfComponents() == 1 ? intRefs->GetPointer(0) : nullptr;
+  const auto refOf = [&](vtkIdType c) {
+    return refValues ? refValues[c] : refs ? static_cast<int>(refs->GetComponent(c, 0)) : 0;
+  };
+  const size_t triangles = static_cast<size_t>(cellCount) - tets;
+  size_t t = mesh.tetRefs.size(), s = mesh.triRefs.size();
+  mesh.tetVertices.resize(4 * (t + tets));
+  mesh.tetRefs.resize(t + tets);
+  mesh.triVertices.resize(3 * (s + triangles));
+  mesh.triRefs.resize(s + triangles);
+  const size_t tetBase = cellOfTet ? cellOfTet->size() - t : 0;
+  const size_t triangleBase = cellOfTriangle ? cellOfTriangle->size() - s : 0;
+  if (cellOfTet)
+  {
+    cellOfTet->resize(cellOfTet->size() + tets);
+  }
+  if (cellOfTriangle)
+  {
+    cellOfTriangle->resize(cellOfTriangle->size() + triangles);
+  }
+  for (vtkIdType c = 0; c < cellCount; ++c)
+  {
+    const Id* v = connectivity + offsets[c];
+    if (types[c] == VTK_TETRA)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        mesh.tetVertices[4 * t + k] = static_cast<Index>(v[k]);
+      }
+      mesh.tetRefs[t] = refOf(c);
       if (cellOfTet)
       {
-        cellOfTet->push_back(c);
+        (*cellOfTet)[tetBase + t] = c;
       }
+      ++t;
     }
     else
     {
-      mesh.AddTriangle(
-        static_cast<Index>(pts[0]), static_cast<Index>(pts[1]), static_cast<Index>(pts[2]), ref);
+      for (int k = 0; k < 3; ++k)
+      {
+        mesh.triVertices[3 * s + k] = static_cast<Index>(v[k]);
+      }
+      mesh.triRefs[s] = refOf(c);
       if (cellOfTriangle)
       {
-        cellOfTriangle->push_back(c);
+        (*cellOfTriangle)[triangleBase + s] = c;
       }
+      ++s;
     }
   }
   return true;
+}
+
+bool ReadCells(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error,
+  std::vector<long long>* cellOfTet, std::vector<long long>* cellOfTriangle)
+{
+  vtkDataArray* refs = input->GetCellData()->GetArray(vtkParaAdaptMeshConverter::RefArrayName());
+  const vtkIdType cellCount = input->GetNumberOfCells();
+  vtkCellArray* cells = input->GetCells();
+  vtkUnsignedCharArray* types = input->GetCellTypesArray();
+  if (cellCount == 0 || !cells || !types)
+  {
+    return true;
+  }
+  if (cells->IsStorage64Bit())
+  {
+    return CopyCells(cells->GetOffsetsArray64()->GetPointer(0),
+      cells->GetConnectivityArray64()->GetPointer(0), types->GetPointer(0), cellCount,
+      input->GetNumberOfPoints(), refs, mesh, error, cellOfTet, cellOfTriangle);
+  }
+  return CopyCells(cells->GetOffsetsArray32()->GetPointer(0),
+    cells->GetConnectivityArray32()->GetPointer(0), types->GetPointer(0), cellCount,
+    input->GetNumberOfPoints(), refs, mesh, error, cellOfTet, cellOfTriangle);
 }
 
 bool CheckPositiveTets(const TetMesh& mesh, std::string& error)
@@ -261,12 +321,19 @@ std::vector<long long> vtkParaAdaptMeshConverter::GlobalIdsOfTets(
     mesh.pointGlobalIds.resize(mesh.NumberOfPoints());
     std::iota(mesh.pointGlobalIds.begin(), mesh.pointGlobalIds.end(), 0);
   }
-  std::vector<long long> tetIds;
-  tetIds.reserve(cellOfTet.size());
+  std::vector<long long> tetIds(cellOfTet.size());
   vtkDataArray* cellIds = input->GetCellData()->GetGlobalIds();
-  for (long long cell : cellOfTet)
+  // 64-bit ids (vtkIdTypeArray, as GenerateGlobalIds makes them) are read
+  // directly, exactly; others through the generic accessor.
+  auto* ll = vtkAOSDataArrayTemplate<long long>::SafeDownCast(cellIds);
+  auto* l = vtkAOSDataArrayTemplate<long>::SafeDownCast(cellIds);
+  for (size_t t = 0; t < cellOfTet.size(); ++t)
   {
-    tetIds.push_back(cellIds ? static_cast<long long>(cellIds->GetComponent(cell, 0)) : cell);
+    const long long cell = cellOfTet[t];
+    tetIds[t] = ll ? static_cast<long long>(ll->GetValue(cell))
+      : l          ? static_cast<long long>(l->GetValue(cell))
+      : cellIds    ? static_cast<long long>(cellIds->GetComponent(cell, 0))
+                   : cell;
   }
   return tetIds;
 }

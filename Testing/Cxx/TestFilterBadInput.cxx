@@ -16,6 +16,8 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <gtest/gtest.h>
@@ -75,6 +77,36 @@ TEST(BadInput, NonTetrahedralCellIsNamed)
   EXPECT_NE(errors.find("cell " + std::to_string(hex) + " is a hexahedron"), std::string::npos)
     << errors;
   EXPECT_EQ(cells, 0);
+}
+
+// A tet naming a point the grid does not have (a corrupt file): the cell and
+// the point are named, and nothing is output. Both cell storages are read.
+TEST(BadInput, CellWithAMissingPointIsNamed)
+{
+  for (const bool storage64 : { true, false })
+  {
+    auto grid = MakeCube(2);
+    if (!storage64)
+    {
+      vtkNew<vtkCellArray> narrow;
+      narrow->Use32BitStorage();
+      narrow->DeepCopy(grid->GetCells());
+      narrow->ConvertTo32BitStorage();
+      vtkSmartPointer<vtkUnsignedCharArray> types = grid->GetCellTypesArray();
+      grid->SetCells(types, narrow);
+    }
+    ASSERT_EQ(grid->GetCells()->IsStorage64Bit(), storage64);
+    const vtkIdType points = grid->GetNumberOfPoints();
+    const vtkIdType bad[4] = { 0, 1, points + 7, 2 };
+    const vtkIdType cell = grid->InsertNextCell(VTK_TETRA, 4, bad);
+    vtkIdType cells = -1;
+    const std::string errors = ConformityErrors(grid, &cells);
+    EXPECT_NE(errors.find("cell " + std::to_string(cell) + " refers to point " +
+                std::to_string(points + 7) + ", which does not exist"),
+      std::string::npos)
+      << errors;
+    EXPECT_EQ(cells, 0);
+  }
 }
 
 TEST(BadInput, MissingMetric)
