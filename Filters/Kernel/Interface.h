@@ -56,9 +56,11 @@ std::vector<char> TetsTouchingPoints(const TetMesh& mesh, const std::vector<char
  * `cutFaces`, if given (per 4 t + f), also marks faces without a neighbour
  * here whose tet on another process is on the other side of the cut: they get a
  * constrained triangle too.
- * Adjacency is built. `oldTetOfNew`, if given, receives the source tet of each
- * new tet. Needs the source adjacency. O(capacity + points) for the flags,
- * otherwise proportional to the kept part and its boundary.
+ * Adjacency is built, from the source's links (a copied tet keeps its
+ * vertex order, so its faces keep their numbers). `oldTetOfNew`, if given,
+ * receives the source tet of each new tet. Needs the source adjacency.
+ * O(capacity + points) for the flags, otherwise proportional to the kept
+ * part and its boundary.
  */
 TetMesh ExtractTets(const TetMesh& mesh,
   const std::vector<char>& keep,
