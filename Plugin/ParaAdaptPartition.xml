@@ -5,7 +5,9 @@
                      long_help="Work-balanced partition by Hilbert, BFS or BFS-with-restart order, with the connected-components correction.">
         Adds the cell array partition. The elements are ordered (Hilbert: along the Hilbert
         curve by their first vertex, for the initial domain; BFS: a breadth-first front;
-        BFSRestart: a new front for each part, for interface meshes), the ordered list is cut
+        BFSRestart: a new front for each part, for interface meshes; BFSRestartHilbert, ours:
+        each new front starts at the first free element in Hilbert order, which leaves fewer
+        stray pieces and interface faces), the ordered list is cut
         into parts of equal total work (the cell array work from Metric Work; without it
         every tet counts 1), and the stray connected components of each part are merged into
         the neighbouring part of least work (section 2 of Loseille, Menier, Alauzet, IMR
@@ -46,8 +48,9 @@
           <Entry value="0" text="Hilbert"/>
           <Entry value="1" text="BFS"/>
           <Entry value="2" text="BFSRestart"/>
+          <Entry value="3" text="BFSRestartHilbert"/>
         </EnumerationDomain>
-        <Documentation>The element order: Hilbert for the initial domain, BFSRestart for interface meshes.</Documentation>
+        <Documentation>The element order: Hilbert for the initial domain, BFSRestart (the paper's) or BFSRestartHilbert (ours, fewer interface faces) for interface meshes.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfParts" command="SetNumberOfParts"
                          number_of_elements="1" default_values="8">

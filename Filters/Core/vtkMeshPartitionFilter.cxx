@@ -305,6 +305,7 @@ int vtkMeshPartitionFilter::RequestData(
   else
   {
     const auto method = this->Method == BFS ? paraadapt::PartitionMethod::BFS
+      : this->Method == BFS_RESTART_HILBERT ? paraadapt::PartitionMethod::BFSRestartHilbert
                                             : paraadapt::PartitionMethod::BFSRestart;
     PartitionPieceByFront(mesh, work, parts, method, all, part, error);
   }

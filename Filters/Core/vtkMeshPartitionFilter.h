@@ -12,7 +12,8 @@
  *   (level 1). Under MPI the cut is exact and the partition is the same for any
  *   number of ranks: nothing is gathered (see CutOrderedWork).
  * - BFS: a breadth-first front; BFSRestart: a new front for each part (levels
- *   k >= 2). Under MPI they run on each rank's piece, which gets a share of the
+ *   k >= 2); BFSRestartHilbert: the same, each new front rooted at the first
+ *   free tet in Hilbert order (ours, see Partition.h). Under MPI they run on each rank's piece, which gets a share of the
  *   parts in proportion to its work: parts do not span ranks, and the result
  *   depends on how the mesh is spread (partition by Hilbert and redistribute
  *   first for compact pieces).
@@ -40,18 +41,20 @@ public:
   {
     HILBERT = 0,
     BFS = 1,
-    BFS_RESTART = 2
+    BFS_RESTART = 2,
+    BFS_RESTART_HILBERT = 3
   };
 
   ///@{
   /**
    * The element order. Default is HILBERT.
    */
-  vtkSetClampMacro(Method, int, HILBERT, BFS_RESTART);
+  vtkSetClampMacro(Method, int, HILBERT, BFS_RESTART_HILBERT);
   vtkGetMacro(Method, int);
   void SetMethodToHilbert() { this->SetMethod(HILBERT); }
   void SetMethodToBFS() { this->SetMethod(BFS); }
   void SetMethodToBFSRestart() { this->SetMethod(BFS_RESTART); }
+  void SetMethodToBFSRestartHilbert() { this->SetMethod(BFS_RESTART_HILBERT); }
   ///@}
 
   ///@{

@@ -29,14 +29,22 @@ public:
   }
   int Part() const { return this->Current; }
 
-  /// Part of the next tet of the walk, of work w: it opens part k+1 when its
-  /// middle lies past part k's threshold, or when every later part needs it.
-  int Take(double w)
+  /// Whether a next tet of work w opens a new part: its middle lies past the
+  /// current part's threshold, or every later part needs it.
+  bool Opens(double w) const
+  {
+    return this->Current < this->Parts - 1 && this->InPart > 0 &&
+      (this->Remaining <= this->Parts - 1 - this->Current ||
+        this->Cumulated + 0.5 * w > this->Threshold);
+  }
+
+  /// Part of the next tet of the walk, of work w: a new one if Opens(w), or
+  /// if `open` (a walk that decided to start a part at this tet).
+  int Take(double w, bool open = false)
   {
     if (this->Current < this->Parts - 1 && this->InPart > 0)
     {
-      const bool lastChance = this->Remaining <= this->Parts - 1 - this->Current;
-      if (lastChance || this->Cumulated + 0.5 * w > this->Threshold)
+      if (open || this->Opens(w))
       {
         ++this->Current;
         this->InPart = 0;
@@ -139,9 +147,9 @@ struct CutState
     this->seeds.tet.assign(parts, InvalidIndex);
     this->seeds.count.assign(parts, 0);
   }
-  int Take(Index t, double w)
+  int Take(Index t, double w, bool open = false)
   {
-    const int p = this->cutter.Take(w);
+    const int p = this->cutter.Take(w, open);
     if (this->seeds.count[p]++ == 0)
       this->seeds.tet[p] = t;
     this->partWork[p] += w;
@@ -152,11 +160,12 @@ struct CutState
 /// Breadth-first walk. The FIFO front restarts from `nextRoot()` (the first
 /// unassigned tet in min-vertex order) when it empties; with `restart`, it
 /// is also reset whenever a part is full: the popped head roots the new
-/// part, the rest is dropped. The front is marked in `part` itself (Queued),
-/// so no per-tet flags are allocated; dropped tets go back to -1.
+/// part, the rest is dropped; with `sweep` too, `nextRoot()` roots it instead
+/// (the head goes back with the rest). The front is marked in `part` itself
+/// (Queued), so no per-tet flags are allocated; dropped tets go back to -1.
 /// Every enqueue follows the assignment of a neighbour, so O(4 n) in all.
 template <class NextRoot>
-void WalkFront(const TetMesh& mesh, WorkOf w, bool restart, CutState& state,
+void WalkFront(const TetMesh& mesh, WorkOf w, bool restart, bool sweep, CutState& state,
   std::vector<int>& part, NextRoot nextRoot)
 {
   constexpr int Queued = -2;
@@ -192,9 +201,22 @@ void WalkFront(const TetMesh& mesh, WorkOf w, bool restart, CutState& state,
       for (int f = 0; f < 4; ++f)
         Prefetch(part.data() + (ahead[f] >> 2)); // -1 >> 2 is -1: a harmless address
     }
-    const Index t = queue[head++];
+    Index t = queue[head++];
+    bool open = false;
+    if (sweep && state.cutter.Opens(w(t)))
+    {
+      // The new part starts where the sweep is, at the first free tet in
+      // min-vertex order: pockets the fronts left behind are filled first.
+      part[t] = -1;
+      for (std::size_t h = head; h < queue.size(); ++h)
+        part[queue[h]] = -1;
+      t = nextRoot();
+      queue.assign(1, t);
+      head = 1;
+      open = true;
+    }
     const int previous = state.cutter.Part();
-    part[t] = state.Take(t, w(t));
+    part[t] = state.Take(t, w(t), open);
     if (restart && part[t] != previous)
     {
       for (std::size_t h = head; h < queue.size(); ++h)
@@ -261,16 +283,17 @@ bool Cut(const TetMesh& mesh, const std::vector<double>& work, int numberOfParts
   else
   {
     part.assign(nt, -1);
-    const bool restart = method == PartitionMethod::BFSRestart;
+    const bool sweep = method == PartitionMethod::BFSRestartHilbert;
+    const bool restart = sweep || method == PartitionMethod::BFSRestart;
     Index cursor = 0; // every live tet before it is assigned
     if (sorted)
-      WalkFront(mesh, w, restart, state, part, [&] {
+      WalkFront(mesh, w, restart, sweep, state, part, [&] {
         while (!mesh.IsTetAlive(cursor) || part[cursor] >= 0)
           ++cursor;
         return cursor;
       });
     else
-      WalkFront(mesh, w, restart, state, part, [&] {
+      WalkFront(mesh, w, restart, sweep, state, part, [&] {
         while (part[order[cursor]] >= 0)
           ++cursor;
         return order[cursor];
@@ -295,6 +318,8 @@ const char* PartitionMethodName(PartitionMethod method)
       return "BFS";
     case PartitionMethod::BFSRestart:
       return "BFSRestart";
+    case PartitionMethod::BFSRestartHilbert:
+      return "BFSRestartHilbert";
   }
   return "unknown";
 }
@@ -302,7 +327,8 @@ const char* PartitionMethodName(PartitionMethod method)
 bool ParsePartitionMethod(const std::string& name, PartitionMethod& method)
 {
   for (const PartitionMethod m :
-    { PartitionMethod::Hilbert, PartitionMethod::BFS, PartitionMethod::BFSRestart })
+    { PartitionMethod::Hilbert, PartitionMethod::BFS, PartitionMethod::BFSRestart,
+      PartitionMethod::BFSRestartHilbert })
   {
     if (name == PartitionMethodName(m))
     {

@@ -19,10 +19,11 @@ enum class PartitionMethod
 {
   Hilbert,   // tets by smallest vertex id: blocks with even interfaces (level 1)
   BFS,       // one breadth-first front: layers
-  BFSRestart // a new front for every part: compact parts, also on interfaces
+  BFSRestart, // a new front for every part: compact parts, also on interfaces
+  BFSRestartHilbert // the same, each part rooted at the first free tet in Hilbert order
 };
 
-/// "Hilbert", "BFS", "BFSRestart".
+/// "Hilbert", "BFS", "BFSRestart", "BFSRestartHilbert".
 const char* PartitionMethodName(PartitionMethod method);
 /// Returns false (and leaves `method` alone) for any other name.
 bool ParsePartitionMethod(const std::string& name, PartitionMethod& method);
@@ -57,6 +58,12 @@ struct PartitionResult
  *  - BFSRestart: the same, but the front is reset for every part: the tet at
  *    the head of the front roots the new part and the rest of the front is
  *    dropped (those tets stay unassigned and are reached again later).
+ *  - BFSRestartHilbert (ours, not the paper's): BFSRestart, but the new part
+ *    is rooted at the first unassigned tet in Hilbert order, the head of the
+ *    front going back with the rest. The fronts then fill the pockets they
+ *    left behind before they move on, so fewer pieces of parts are cut off:
+ *    on the interface meshes of BenchPartition, 0.3-16 % fewer faces at
+ *    level 2 and 1-14 % fewer tets at level 3 (Documentation/Benchmarks.md).
  * Then CorrectComponents (ConnectedComponents.h) merges the isolated
  * components of each part into neighbouring parts. The cut is balanced to
  * within one tet's work (`cutWork`); the correction moves whole components,

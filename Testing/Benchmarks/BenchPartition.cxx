@@ -254,7 +254,7 @@ void RunMetis(const TetMesh& mesh, const std::vector<double>& work, int parts, i
 
 void PrintLevelHeader()
 {
-  std::printf("%-5s %-10s %10s %11s %11s %9s %9s %8s %8s %8s %6s %14s %9s\n", "level",
+  std::printf("%-5s %-17s %10s %11s %11s %9s %9s %8s %8s %8s %6s %14s %9s\n", "level",
     "method", "tets", "corr faces", "iface faces", "time (s)", "first (s)", "cut imb",
     "corr imb", "imb", "passes", "comps bef/aft", "max/part");
 }
@@ -272,7 +272,7 @@ void PrintLevelRow(int level, const Row& r, bool next)
 {
   const std::string corrected =
     r.correctedFaces < 0 ? "-" : std::to_string(static_cast<long long>(r.correctedFaces));
-  std::printf("%-5d %-10s %10d %11s %11lld %9.3f %9.3f %8s %8s %8.4f %6d %7d/%-6d %9d%s\n",
+  std::printf("%-5d %-17s %10d %11s %11lld %9.3f %9.3f %8s %8s %8.4f %6d %7d/%-6d %9d%s\n",
     level, r.method.c_str(), r.tets, corrected.c_str(), static_cast<long long>(r.faces),
     r.seconds, r.firstSeconds, Format(r.cutImbalance).c_str(),
     Format(r.correctedImbalance).c_str(), r.imbalance, r.passes, r.componentsBefore,
@@ -332,7 +332,8 @@ void RunLevels(int n, int parts, int runs, int metisRuns)
       level == 1 ? PartitionMethod::Hilbert : PartitionMethod::BFSRestart;
     std::vector<int> chosenPart, part;
     for (const PartitionMethod method :
-      { PartitionMethod::Hilbert, PartitionMethod::BFS, PartitionMethod::BFSRestart })
+      { PartitionMethod::Hilbert, PartitionMethod::BFS, PartitionMethod::BFSRestart,
+        PartitionMethod::BFSRestartHilbert })
     {
       const Row row = RunMethod(mesh, work, parts, method, runs, part);
       PrintLevelRow(level, row, method == chosen);
@@ -451,14 +452,14 @@ void RunPieceSteps(int n, int parts, int runs)
 
 void PrintFacesTable(const std::vector<Row>& rows, int parts)
 {
-  std::printf("%-10s", "method");
+  std::printf("%-17s", "method");
   for (int p = 0; p < parts; ++p)
     std::printf(" %7s%d", "part ", p);
   std::printf(" %9s %9s %8s %8s %8s %11s\n", "total", "max var", "corr imb", "imb", "time (s)",
     "comps aft");
   for (const Row& r : rows)
   {
-    std::printf("%-10s", r.method.c_str());
+    std::printf("%-17s", r.method.c_str());
     for (const std::int64_t f : r.facesPerPart)
       std::printf(" %8lld", static_cast<long long>(f));
     const auto [lo, hi] = std::minmax_element(r.facesPerPart.begin(), r.facesPerPart.end());
@@ -487,7 +488,8 @@ void RunAnisotropic(int n, int parts, int runs, int metisRuns)
   std::vector<Row> rows;
   std::vector<int> part;
   for (const PartitionMethod method :
-    { PartitionMethod::Hilbert, PartitionMethod::BFS, PartitionMethod::BFSRestart })
+    { PartitionMethod::Hilbert, PartitionMethod::BFS, PartitionMethod::BFSRestart,
+      PartitionMethod::BFSRestartHilbert })
     rows.push_back(RunMethod(mesh, work, parts, method, runs, part));
 #ifdef PARAADAPT_HAVE_METIS
   if (metisRuns > 0)

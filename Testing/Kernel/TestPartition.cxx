@@ -2,6 +2,7 @@
 // connected-components correction and the interface face count.
 #include "ConnectedComponents.h"
 #include "Hilbert.h"
+#include "Interface.h"
 #include "MeshFixtures.h"
 #include "Partition.h"
 
@@ -21,7 +22,7 @@ using namespace paraadapt;
 namespace
 {
 const PartitionMethod AllMethods[] = { PartitionMethod::Hilbert, PartitionMethod::BFS,
-  PartitionMethod::BFSRestart };
+  PartitionMethod::BFSRestart, PartitionMethod::BFSRestartHilbert };
 
 /// The cube of the brief: Hilbert-renumbered, adjacency built.
 TetMesh PreparedCube(int n)
@@ -616,4 +617,33 @@ TEST(Partition, LabelComponentsMatchesBreadthFirstWalks)
   EXPECT_GT(walks, 100);
   EXPECT_EQ(count, walks);
   EXPECT_EQ(component, expected);
+}
+
+// BFSRestartHilbert roots every part at the first unassigned tet in tet
+// (Hilbert) order: every tet before a part's first tet belongs to an earlier
+// part. The paper's restart, rooted at the head of the front, leaves tets
+// behind, so the same check fails for it on an interface mesh.
+TEST(Partition, RestartAtTheFirstFreeTetLeavesNoneBehind)
+{
+  TetMesh mesh = PreparedCube(20);
+  PartitionResult r;
+  ASSERT_TRUE(
+    PartitionTets(mesh, std::vector<double>(mesh.TetCapacity(), 1.0), 16, PartitionMethod::Hilbert, r));
+  TetMesh interfaceMesh, completed;
+  SplitByInterface(mesh, r.part, interfaceMesh, completed);
+  const std::vector<double> work(interfaceMesh.TetCapacity(), 1.0);
+  const auto leftBehind = [&](PartitionMethod method) {
+    PartitionResult cut;
+    EXPECT_TRUE(CutTets(interfaceMesh, work, 16, method, cut)) << cut.error;
+    std::vector<Index> first(16, InvalidIndex);
+    for (Index t = interfaceMesh.TetCapacity(); t-- > 0;)
+      first[cut.part[t]] = t;
+    int behind = 0; // tets of a later part that come before an earlier part's first
+    for (Index t = 0; t < interfaceMesh.TetCapacity(); ++t)
+      for (int k = 0; k < cut.part[t]; ++k)
+        behind += first[k] > t;
+    return behind;
+  };
+  EXPECT_EQ(leftBehind(PartitionMethod::BFSRestartHilbert), 0);
+  EXPECT_GT(leftBehind(PartitionMethod::BFSRestart), 0);
 }
