@@ -32,7 +32,6 @@
 #include <limits>
 #include <numeric>
 
-using paraadapt::GlobalId;
 using paraadapt::Index;
 using paraadapt::TetMesh;
 
@@ -140,20 +139,7 @@ std::vector<paraadapt::OrderKey> HilbertOrderKeys(
     box[2 * c] = all.Reduce(lo, vtkCommunicator::MIN_OP);
     box[2 * c + 1] = all.Reduce(hi, vtkCommunicator::MAX_OP);
   }
-  const std::vector<std::uint64_t> keys = paraadapt::HilbertKeys(mesh.coords, box);
-  std::vector<paraadapt::OrderKey> order(mesh.TetCapacity());
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-  {
-    const Index* v = mesh.Tet(t);
-    std::pair<std::uint64_t, GlobalId> first{ std::numeric_limits<std::uint64_t>::max(), 0 };
-    for (int k = 0; k < 4; ++k)
-    {
-      first = std::min(first, std::make_pair(keys[v[k]], mesh.pointGlobalIds[v[k]]));
-    }
-    order[t] = { first.first, static_cast<std::uint64_t>(first.second),
-      static_cast<std::uint64_t>(tetIds[t]) };
-  }
-  return order;
+  return paraadapt::TetOrderKeys(mesh, paraadapt::HilbertKeys(mesh.coords, box), tetIds);
 }
 
 /// BFS orders on each rank's piece: parts shared out by work (largest remainder).

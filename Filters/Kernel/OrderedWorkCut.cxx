@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace paraadapt
 {
@@ -30,6 +32,22 @@ struct Pending
   int bucket;
 };
 } // namespace
+
+std::vector<OrderKey> TetOrderKeys(const TetMesh& mesh,
+  const std::vector<std::uint64_t>& pointKeys, const std::vector<long long>& tetIds)
+{
+  std::vector<OrderKey> order(mesh.TetCapacity());
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+  {
+    const Index* v = mesh.Tet(t);
+    std::pair<std::uint64_t, GlobalId> first{ std::numeric_limits<std::uint64_t>::max(), 0 };
+    for (int k = 0; k < 4; ++k)
+      first = std::min(first, std::make_pair(pointKeys[v[k]], mesh.pointGlobalIds[v[k]]));
+    order[t] = { first.first, static_cast<std::uint64_t>(first.second),
+      static_cast<std::uint64_t>(tetIds[t]) };
+  }
+  return order;
+}
 
 void CutOrderedWork(const std::vector<OrderKey>& keys, const std::vector<std::int64_t>& work,
   int parts, const AllReduceSum& reduce, std::vector<int>& part)
@@ -63,22 +81,17 @@ void CutOrderedWork(const std::vector<OrderKey>& keys, const std::vector<std::in
   {
     const int bits = round == 0 ? FirstBits : LaterBits;
     const int digits = 1 << bits;
+    // Calls f(element, its sub-bucket) for every element still open.
+    const auto forOpen = [&](auto&& f) {
+      if (round == 0)
+        for (size_t i = 0; i < n; ++i)
+          f(i, std::size_t(Digit(keys[i], position, bits)));
+      else
+        for (const Pending& e : pending)
+          f(e.element, std::size_t(e.bucket) * digits + Digit(keys[e.element], position, bits));
+    };
     sums.assign(open.size() * digits, 0);
-    if (round == 0)
-    {
-      for (size_t i = 0; i < n; ++i)
-      {
-        sums[Digit(keys[i], position, bits)] += work[i];
-      }
-    }
-    else
-    {
-      for (const Pending& e : pending)
-      {
-        sums[std::size_t(e.bucket) * digits + Digit(keys[e.element], position, bits)] +=
-          work[e.element];
-      }
-    }
+    forOpen([&](size_t i, size_t slot) { sums[slot] += work[i]; });
     reduce(sums);
     // Decide each sub-bucket: one part, or open again at the next round.
     const bool last = position + bits >= KeyBits;
@@ -109,7 +122,7 @@ void CutOrderedWork(const std::vector<OrderKey>& keys, const std::vector<std::in
       }
     }
     stillPending.clear();
-    const auto settle = [&](size_t i, size_t slot) {
+    forOpen([&](size_t i, size_t slot) {
       if (decided[slot] >= 0)
       {
         part[i] = decided[slot];
@@ -118,21 +131,7 @@ void CutOrderedWork(const std::vector<OrderKey>& keys, const std::vector<std::in
       {
         stillPending.push_back({ i, reopened[slot] });
       }
-    };
-    if (round == 0)
-    {
-      for (size_t i = 0; i < n; ++i)
-      {
-        settle(i, Digit(keys[i], position, bits));
-      }
-    }
-    else
-    {
-      for (const Pending& e : pending)
-      {
-        settle(e.element, std::size_t(e.bucket) * digits + Digit(keys[e.element], position, bits));
-      }
-    }
+    });
     pending.swap(stillPending);
     open.swap(next);
     position += bits;

@@ -3,6 +3,7 @@
 #ifndef paraadapt_OrderedWorkCut_h
 #define paraadapt_OrderedWorkCut_h
 
+#include "TetMesh.h"
 #include "Types.h"
 
 #include <array>
@@ -15,6 +16,13 @@ namespace paraadapt
 /// A 192-bit sort key, compared word by word: e.g. (Hilbert key of the
 /// element's first vertex, global id of that vertex, global id of the element).
 using OrderKey = std::array<std::uint64_t, 3>;
+
+/// The level-1 order key of every tet slot: the Hilbert key of its first
+/// vertex (the vertex of least key in `pointKeys`, ties by global id), that
+/// vertex's global id (`mesh.pointGlobalIds`), then `tetIds[t]`. The same
+/// keys on every process for the same tets, so the order is global.
+std::vector<OrderKey> TetOrderKeys(const TetMesh& mesh,
+  const std::vector<std::uint64_t>& pointKeys, const std::vector<long long>& tetIds);
 
 /// Sums a vector element-wise over all processes, in place (identity on one process).
 using AllReduceSum = std::function<void(std::vector<std::int64_t>& values)>;
