@@ -30,6 +30,31 @@ using paraadapt::TetMesh;
 
 namespace
 {
+/// Global ids read from an id array: 64-bit integer arrays as integers (through
+/// a double, the ids of late levels, above 2^53, would collide), others
+/// through the generic accessor.
+class GlobalIdReader
+{
+public:
+  explicit GlobalIdReader(vtkDataArray* ids)
+    : Ids(ids)
+    , LongLong(vtkAOSDataArrayTemplate<long long>::SafeDownCast(ids))
+    , Long(vtkAOSDataArrayTemplate<long>::SafeDownCast(ids))
+  {
+  }
+  long long operator()(vtkIdType i) const
+  {
+    return this->LongLong ? static_cast<long long>(this->LongLong->GetValue(i))
+      : this->Long        ? static_cast<long long>(this->Long->GetValue(i))
+                          : static_cast<long long>(this->Ids->GetComponent(i, 0));
+  }
+
+private:
+  vtkDataArray* Ids;
+  vtkAOSDataArrayTemplate<long long>* LongLong;
+  vtkAOSDataArrayTemplate<long>* Long;
+};
+
 bool ReadPoints(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error)
 {
   const vtkIdType n = input->GetNumberOfPoints();
@@ -54,15 +79,10 @@ bool ReadPoints(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error)
   if (vtkDataArray* ids = input->GetPointData()->GetGlobalIds())
   {
     mesh.pointGlobalIds.resize(static_cast<size_t>(n));
-    // 64-bit integer ids are read as integers: through a double, the ids of
-    // late levels (above 2^53) would collide.
-    auto* ll = vtkAOSDataArrayTemplate<long long>::SafeDownCast(ids);
-    auto* l = vtkAOSDataArrayTemplate<long>::SafeDownCast(ids);
+    const GlobalIdReader id(ids);
     for (vtkIdType p = 0; p < n; ++p)
     {
-      mesh.pointGlobalIds[p] = ll ? static_cast<paraadapt::GlobalId>(ll->GetValue(p))
-        : l                       ? static_cast<paraadapt::GlobalId>(l->GetValue(p))
-                                  : static_cast<paraadapt::GlobalId>(ids->GetComponent(p, 0));
+      mesh.pointGlobalIds[p] = static_cast<paraadapt::GlobalId>(id(p));
     }
   }
   return true;
@@ -321,19 +341,14 @@ std::vector<long long> vtkParaAdaptMeshConverter::GlobalIdsOfTets(
     mesh.pointGlobalIds.resize(mesh.NumberOfPoints());
     std::iota(mesh.pointGlobalIds.begin(), mesh.pointGlobalIds.end(), 0);
   }
-  std::vector<long long> tetIds(cellOfTet.size());
-  vtkDataArray* cellIds = input->GetCellData()->GetGlobalIds();
-  // 64-bit ids (vtkIdTypeArray, as GenerateGlobalIds makes them) are read
-  // directly, exactly; others through the generic accessor.
-  auto* ll = vtkAOSDataArrayTemplate<long long>::SafeDownCast(cellIds);
-  auto* l = vtkAOSDataArrayTemplate<long>::SafeDownCast(cellIds);
-  for (size_t t = 0; t < cellOfTet.size(); ++t)
+  std::vector<long long> tetIds(cellOfTet.begin(), cellOfTet.end()); // the cell ids if no array
+  if (vtkDataArray* cellIds = input->GetCellData()->GetGlobalIds())
   {
-    const long long cell = cellOfTet[t];
-    tetIds[t] = ll ? static_cast<long long>(ll->GetValue(cell))
-      : l          ? static_cast<long long>(l->GetValue(cell))
-      : cellIds    ? static_cast<long long>(cellIds->GetComponent(cell, 0))
-                   : cell;
+    const GlobalIdReader id(cellIds);
+    for (long long& tetId : tetIds)
+    {
+      tetId = id(tetId);
+    }
   }
   return tetIds;
 }

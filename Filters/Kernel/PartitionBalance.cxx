@@ -695,17 +695,17 @@ void Balancer::Smooth(BalanceStats& stats)
   std::vector<Index> queue, waiting;
   for (const std::vector<Index>& list : this->Boundary)
     queue.insert(queue.end(), list.begin(), list.end());
-  Index moves = 0, movesAtRound = 0;
+  Index movedAtRound = stats.movedTets;
   for (std::size_t head = 0;; ++head)
   {
     if (head == queue.size())
     {
-      if (waiting.empty() || moves == movesAtRound)
+      if (waiting.empty() || stats.movedTets == movedAtRound)
         break;
       queue.swap(waiting);
       waiting.clear();
       head = 0;
-      movesAtRound = moves;
+      movedAtRound = stats.movedTets;
     }
     const Index t = queue[head];
     const int p = this->Part[t];
@@ -742,7 +742,6 @@ void Balancer::Smooth(BalanceStats& stats)
     if (!this->CanLeave(t, p))
       continue;
     const int q = part[best];
-    ++moves;
     this->Part[t] = q;
     this->PartWork[p] -= this->Work(t);
     this->PartWork[q] += this->Work(t);

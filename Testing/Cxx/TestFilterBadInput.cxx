@@ -89,16 +89,15 @@ TEST(BadInput, CellWithAMissingPointIsNamed)
     if (!storage64)
     {
       vtkNew<vtkCellArray> narrow;
-      narrow->Use32BitStorage();
       narrow->DeepCopy(grid->GetCells());
       narrow->ConvertTo32BitStorage();
       vtkSmartPointer<vtkUnsignedCharArray> types = grid->GetCellTypesArray();
       grid->SetCells(types, narrow);
     }
-    ASSERT_EQ(grid->GetCells()->IsStorage64Bit(), storage64);
     const vtkIdType points = grid->GetNumberOfPoints();
     const vtkIdType bad[4] = { 0, 1, points + 7, 2 };
     const vtkIdType cell = grid->InsertNextCell(VTK_TETRA, 4, bad);
+    ASSERT_EQ(grid->GetCells()->IsStorage64Bit(), storage64);
     vtkIdType cells = -1;
     const std::string errors = ConformityErrors(grid, &cells);
     EXPECT_NE(errors.find("cell " + std::to_string(cell) + " refers to point " +
