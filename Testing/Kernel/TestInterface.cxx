@@ -360,3 +360,30 @@ TEST(Interface, ExtractTetPartsEqualsExtractTetsPerPart)
   EXPECT_EQ(CountTrianglesWithRef(pieces[1], 9), 1);
   EXPECT_THROW(ExtractTetParts(mesh, std::vector<int>(3, 0), 2, -5), std::invalid_argument);
 }
+
+// The extracted meshes' links are taken from the source's: they must be the
+// links that matching the faces again gives, for the split's two sides and
+// for every part, on a mesh with a hole and the boundary triangles.
+TEST(Interface, ExtractedLinksAreThoseOfMatchingTheFaces)
+{
+  TetMesh mesh = PreparedCube(6);
+  mesh.AddMissingBoundaryTriangles(3);
+  mesh.RemoveTet(11);
+  PartitionResult r;
+  ASSERT_TRUE(PartitionTets(mesh, std::vector<double>(mesh.TetCapacity(), 1.0), 5,
+    PartitionMethod::Hilbert, r)) << r.error;
+  TetMesh interfaceMesh, completed;
+  SplitByInterface(mesh, r.part, interfaceMesh, completed);
+  std::vector<const TetMesh*> meshes = { &interfaceMesh, &completed };
+  const std::vector<TetMesh> pieces = ExtractTetParts(mesh, r.part, 5, ConstrainedFaceRef);
+  for (const TetMesh& piece : pieces)
+    meshes.push_back(&piece);
+  for (std::size_t i = 0; i < meshes.size(); ++i)
+  {
+    ASSERT_TRUE(meshes[i]->HasAdjacency()) << "mesh " << i;
+    TetMesh rebuilt = *meshes[i];
+    EXPECT_EQ(rebuilt.BuildAdjacency(), 0) << "mesh " << i;
+    EXPECT_GT(meshes[i]->NumberOfTets(), 0) << "mesh " << i;
+    EXPECT_EQ(meshes[i]->tetNeighbors, rebuilt.tetNeighbors) << "mesh " << i;
+  }
+}
