@@ -8,11 +8,12 @@
 //
 // Usage: BenchPartition [--n=119] [--parts=64] [--runs=3] [--aniso-n=40]
 //          [--aniso-parts=8] [--metis-runs=1] [--shrink-n=24] [--shrink-parts=32]
-//          [--steps-n=76]
+//          [--steps-n=76] [--next-method=BFSRestart]
 // The Figure 1 table follows a cube of --shrink-n into --shrink-parts parts
 // through up to 6 levels; the last lines time the kernel steps MeshPartition
 // runs on each rank's piece at level 1 under MPI (a cube of --steps-n, 2.6 M
-// tets, into --parts parts). A size of 0 skips a table.
+// tets, into --parts parts). A size of 0 skips a table. --next-method is the
+// method of levels 2 and 3 whose partition makes the next level's mesh.
 // Times are medians of `runs` runs (METIS: of `metis-runs`), single-threaded;
 // "first" is the first run's, which also touches the result's fresh memory
 // (later runs reuse it, as a caller that keeps its PartitionResult does).
@@ -41,7 +42,6 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
-#include <limits>
 #include <numeric>
 #include <string>
 #include <thread>
@@ -310,8 +310,9 @@ void PrintSteps(const TetMesh& mesh, const std::vector<double>& work, int parts,
     PartitionMethodName(method), median(cut), median(correct), median(balance));
 }
 
-/// Levels 1-3 of §2.4: each level's interface feeds the next.
-void RunLevels(int n, int parts, int runs, int metisRuns)
+/// Levels 1-3 of §2.4: each level's interface feeds the next, from the
+/// partition of `next` (the paper's BFSRestart unless --next-method says).
+void RunLevels(int n, int parts, int runs, int metisRuns, PartitionMethod next)
 {
   auto start = Clock::now();
   TetMesh mesh = MakeCubeMesh(n);
@@ -328,8 +329,7 @@ void RunLevels(int n, int parts, int runs, int metisRuns)
   for (int level = 1; level <= 3; ++level)
   {
     const std::vector<double> work(mesh.TetCapacity(), 1.0);
-    const PartitionMethod chosen =
-      level == 1 ? PartitionMethod::Hilbert : PartitionMethod::BFSRestart;
+    const PartitionMethod chosen = level == 1 ? PartitionMethod::Hilbert : next;
     std::vector<int> chosenPart, part;
     for (const PartitionMethod method :
       { PartitionMethod::Hilbert, PartitionMethod::BFS, PartitionMethod::BFSRestart,
@@ -414,20 +414,11 @@ void RunPieceSteps(int n, int parts, int runs)
   mesh.pointGlobalIds.resize(mesh.NumberOfPoints());
   std::iota(mesh.pointGlobalIds.begin(), mesh.pointGlobalIds.end(), GlobalId(0));
   double box[6] = { 0, 1, 0, 1, 0, 1 };
-  std::vector<std::uint64_t> keys;
+  std::vector<long long> tetIds(mesh.TetCapacity());
+  std::iota(tetIds.begin(), tetIds.end(), 0LL);
   std::vector<OrderKey> order;
-  const double keySeconds = MedianSeconds(runs, [&] {
-    keys = HilbertKeys(mesh.coords, box);
-    order.resize(mesh.TetCapacity());
-    for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    {
-      const Index* v = mesh.Tet(t);
-      std::pair<std::uint64_t, GlobalId> first{ std::numeric_limits<std::uint64_t>::max(), 0 };
-      for (int k = 0; k < 4; ++k)
-        first = std::min(first, std::make_pair(keys[v[k]], mesh.pointGlobalIds[v[k]]));
-      order[t] = { first.first, std::uint64_t(first.second), std::uint64_t(t) };
-    }
-  });
+  const double keySeconds = MedianSeconds(
+    runs, [&] { order = TetOrderKeys(mesh, HilbertKeys(mesh.coords, box), tetIds); });
   const std::vector<std::int64_t> work(mesh.TetCapacity(), 1);
   std::vector<int> part;
   const double cutSeconds = MedianSeconds(
@@ -526,6 +517,13 @@ int main(int argc, char** argv)
   const int shrinkN = IntOption(argc, argv, "--shrink-n", 24);
   const int shrinkParts = IntOption(argc, argv, "--shrink-parts", 32);
   const int stepsN = IntOption(argc, argv, "--steps-n", 76);
+  PartitionMethod next = PartitionMethod::BFSRestart;
+  for (int i = 1; i < argc; ++i)
+    if (std::strncmp(argv[i], "--next-method=", 14) == 0 && !ParsePartitionMethod(argv[i] + 14, next))
+    {
+      std::fprintf(stderr, "BenchPartition: unknown method in %s\n", argv[i]);
+      return 2;
+    }
 
   std::string load;
   std::getline(std::ifstream("/proc/loadavg"), load);
@@ -538,7 +536,7 @@ int main(int argc, char** argv)
 #endif
   );
   if (n > 0)
-    RunLevels(n, parts, runs, metisRuns);
+    RunLevels(n, parts, runs, metisRuns, next);
   if (anisoN > 0)
     RunAnisotropic(anisoN, anisoParts, runs, metisRuns);
   if (shrinkN > 0)
