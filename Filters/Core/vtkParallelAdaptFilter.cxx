@@ -459,8 +459,9 @@ int vtkParallelAdaptFilter::RequestData(
   {
     // Open MPI binds each rank to one core by default: the threads would take
     // turns on it (a 1-rank, 2-thread run took twice the serial time here).
-    vtkWarningMacro("ThreadsPerRank is " << threads << " but this process may run on "
-      << usableCores << " core(s) (its CPU affinity): the threads will share them. "
+    vtkWarningMacro("ThreadsPerRank is "
+      << threads << " but this process may run on " << usableCores
+      << " core(s) (its CPU affinity): the threads will share them. "
       << "Under Open MPI start with mpiexec --bind-to none.");
   }
   paraadapt::LevelAdaptOptions options;
@@ -677,7 +678,8 @@ int vtkParallelAdaptFilter::RequestData(
     if (rank == 0)
     {
       std::vector<TetMesh> pieces;
-      if (!paraadapt::CutLevel(next, level + 1, parts, options.workMode, pieces, nullptr, error))
+      if (!paraadapt::CutLevel(next, level + 1, parts, options.workMode, options.interfaceMethod,
+            pieces, nullptr, error))
       {
         // Cannot happen with a valid interface; one part is always possible.
         vtkWarningMacro(<< error << "; one part instead");

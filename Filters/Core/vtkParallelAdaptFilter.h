@@ -10,7 +10,7 @@
  * the tets no cut touches as `.vtu` pieces at once (their memory is
  * released), and keeps the interface: the balls of the cut's vertices,
  * enlarged by the cavity correction of §3.4. Level k >= 2: rank 0 gathers
- * the interfaces, partitions them with BFS with restart into fewer parts
+ * the interfaces, partitions them with BFSRestartHilbert into fewer parts
  * (at least MinimumTetsPerPart output tets each, down to one), sends the
  * parts out, and the ranks remesh them the same way, until no interface is
  * left (the last level, MaximumNumberOfLevels, is one part; so is a level

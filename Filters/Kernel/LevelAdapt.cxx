@@ -417,8 +417,8 @@ int NextLevelParts(const TetMesh& interface, std::int64_t levelTets, int level, 
   return static_cast<int>(std::min<Index>(next, tets));
 }
 
-bool CutLevel(TetMesh& domain, int level, int parts, WorkMode mode, std::vector<TetMesh>& pieces,
-  std::vector<double>* partWork, std::string& error)
+bool CutLevel(TetMesh& domain, int level, int parts, WorkMode mode, PartitionMethod interfaceMethod,
+  std::vector<TetMesh>& pieces, std::vector<double>* partWork, std::string& error)
 {
   pieces.clear();
   if (parts <= 1)
@@ -433,8 +433,7 @@ bool CutLevel(TetMesh& domain, int level, int parts, WorkMode mode, std::vector<
     domain.BuildAdjacency();
   }
   PartitionResult partition;
-  const PartitionMethod method =
-    level == 1 ? PartitionMethod::Hilbert : PartitionMethod::BFSRestart;
+  const PartitionMethod method = level == 1 ? PartitionMethod::Hilbert : interfaceMethod;
   if (!PartitionTets(domain, ComputeTetWork(domain, mode), parts, method, partition))
   {
     error = "level " + std::to_string(level) + ": " + partition.error;
@@ -527,7 +526,8 @@ LevelAdaptResult AdaptInLevels(
     stats.domainTets = mesh.NumberOfTets();
     stats.estimatedTets = EstimatedTets(mesh);
     std::vector<TetMesh> pieces;
-    if (!CutLevel(mesh, level, parts, opts.workMode, pieces, &stats.partWork, result.error))
+    if (!CutLevel(mesh, level, parts, opts.workMode, opts.interfaceMethod, pieces, &stats.partWork,
+          result.error))
       return result;
     stats.partitionSeconds = Now() - start;
     std::vector<int> ids(pieces.size());

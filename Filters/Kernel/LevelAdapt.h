@@ -28,6 +28,10 @@ struct LevelAdaptOptions
   double minTetsPerPart = 100000.0;
   int maxLevels = 8; // the last level is remeshed as one part
   WorkMode workMode = WorkMode::Anisotropic;
+  /// How levels 2 and more (the interfaces) are cut; level 1 is cut by
+  /// Hilbert order. The paper's BFSRestart carried 4-7 % more tets to
+  /// level 3 of a 1 M-tet loop in 16 parts (Documentation/Benchmarks.md).
+  PartitionMethod interfaceMethod = PartitionMethod::BFSRestartHilbert;
   bool cavityCorrection = true; // enlarge interfaces by the cavities of §3.4
   /// New point ids start here (above every input id); see NewPointIdBase.
   GlobalId firstNewId = 0;
@@ -50,7 +54,7 @@ struct LevelStats
   std::vector<double> partSeconds; // per part (this process's), remesh + split
   std::vector<double> partWork;    // per part, the work it was balanced by
   std::vector<std::int64_t> partTetsIn, partTetsOut; // per part, the remesher's
-  std::vector<int> partPasses;     // per part, the remesher's passes
+  std::vector<int> partPasses;                       // per part, the remesher's passes
 };
 
 /// What AdaptPart made of one part.
@@ -143,13 +147,13 @@ int NextLevelParts(const TetMesh& interface, std::int64_t levelTets, int level, 
 /**
  * Cuts a level's domain into `parts` pieces (ExtractParts): level 1 by the
  * Hilbert order of the points as given, later levels renumbered along the
- * Hilbert curve and cut by BFS with restart, both weighted by `mode`. One part
+ * Hilbert curve and cut by `interfaceMethod`, both weighted by `mode`. One part
  * is the domain itself. `domain` is consumed; `partWork`, if given, gets the
  * work of each part. False with `error` when the partition refuses the mesh,
  * which is then left in `domain` (perhaps renumbered), `pieces` empty.
  */
-bool CutLevel(TetMesh& domain, int level, int parts, WorkMode mode, std::vector<TetMesh>& pieces,
-  std::vector<double>* partWork, std::string& error);
+bool CutLevel(TetMesh& domain, int level, int parts, WorkMode mode, PartitionMethod interfaceMethod,
+  std::vector<TetMesh>& pieces, std::vector<double>* partWork, std::string& error);
 
 /// Called with every finished piece as soon as it is finished, possibly from
 /// several threads at once (the callee serialises what must be). The piece

@@ -5,7 +5,8 @@
 //   BenchLevelAdapt <cube-linear|polar-1|polar-2> <complexity, 0 = unscaled>
 //                   <input.mesh | cube:n> <serial adaptations first>
 //                   <parts> <threads> [min tets per part = 100000] [serial:
-//                   1/0]
+//                   1/0] [work mode = Anisotropic] [interface method =
+//                   BFSRestartHilbert]
 //
 // The input is first adapted serially the given number of times (a start
 // close to the metric, like a solver's adaptation loop); then one more
@@ -75,7 +76,7 @@ int main(int argc, char** argv)
     std::cerr << "usage: " << argv[0]
               << " <metric> <complexity> <input.mesh|cube:n> <serial "
                  "adaptations> <parts> <threads>"
-                 " [min tets per part] [serial 1/0]\n";
+                 " [min tets per part] [serial 1/0] [work mode] [interface method]\n";
     return 2;
   }
   AnalyticMetricKind kind;
@@ -99,6 +100,11 @@ int main(int argc, char** argv)
   if (argc > 9 && !ParseWorkMode(argv[9], options.workMode))
   {
     std::cerr << "work mode: Anisotropic, Isotropic or Density\n";
+    return 2;
+  }
+  if (argc > 10 && !ParsePartitionMethod(argv[10], options.interfaceMethod))
+  {
+    std::cerr << "interface method: Hilbert, BFS, BFSRestart or BFSRestartHilbert\n";
     return 2;
   }
 
