@@ -113,9 +113,9 @@ int main(int argc, char** argv)
   // The last two columns use the metric the remesher adapted to (the input's,
   // interpolated at the new points) rather than the analytic one: they tell
   // the remesher's own error from the input's interpolation of the metric.
-  std::printf("%4s %10s %10s %9s %9s %8s %8s %10s %8s %6s %9s %9s\n", "adap", "tets in",
+  std::printf("%4s %10s %10s %9s %9s %8s %8s %10s %8s %6s %9s %9s %9s\n", "adap", "tets in",
     "tets out", "seconds", "tets/s", "unit %", "min q", "len range", "peak MB", "", "own unit",
-    "own max");
+    "own max", "own min q");
   ConformityReport report;
   for (int i = 1; i <= adaptations; ++i)
   {
@@ -132,11 +132,12 @@ int main(int argc, char** argv)
     report = EvaluateConformity(mesh, nullptr, nullptr);
     char range[32];
     std::snprintf(range, sizeof(range), "%.2f-%.2f", report.lengthMin, report.lengthMax);
-    std::printf("%4d %10d %10d %9.3f %9.0f %8.2f %8.3f %10s %8.0f %6s %9.2f %9.2f\n", i,
+    std::printf("%4d %10d %10d %9.3f %9.0f %8.2f %8.3f %10s %8.0f %6s %9.2f %9.2f %9.3f\n", i,
       result.inputTets, result.outputTets, result.seconds, result.outputTets / result.seconds,
       100.0 * report.lengthUnit / std::max<std::int64_t>(report.edges, 1), report.qualityMin,
       range, peak, report.IsValid() ? "valid" : "INVALID",
-      100.0 * own.lengthUnit / std::max<std::int64_t>(own.edges, 1), own.lengthMax);
+      100.0 * own.lengthUnit / std::max<std::int64_t>(own.edges, 1), own.lengthMax,
+      own.qualityMin);
     std::fflush(stdout);
   }
   std::cout << report.Format();
