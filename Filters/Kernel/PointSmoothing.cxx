@@ -190,6 +190,7 @@ std::int64_t SmoothPoints(RemeshState& state)
   {
     if (!state.IsActive(p) || state.SmoothKnownRefused(p))
       continue;
+    ++state.Counts.smoothCandidates;
     if (Smooth(state, p))
     {
       ++state.Counts.moves;

@@ -130,7 +130,8 @@ std::string FormatPassCounts(const RemeshPassCounts& c)
        << " moves, " << c.refused << " refused, " << c.tets << " tets, " << c.seconds
        << " s (split " << c.splitSeconds << ", collapse " << c.collapseSeconds << ", swap "
        << c.swapSeconds << ", smooth " << c.smoothSeconds << "); swap sweep: " << c.swapCandidates
-       << " candidate tets, " << c.swapEdgesTried << " edges tried";
+       << " candidate tets, " << c.swapEdgesTried << " edges tried; smoothing: "
+       << c.smoothCandidates << " candidate points";
   return line.str();
 }
 

@@ -101,6 +101,9 @@ struct RemeshPassCounts
   /// The swap sweep's work: the tets below swapQuality it tried, and the
   /// edges whose shell it reconnected or tried to.
   std::int64_t swapCandidates = 0, swapEdgesTried = 0;
+  /// The smoothing's work: the points it tried to move (active, not known
+  /// refused).
+  std::int64_t smoothCandidates = 0;
   Index tets = 0;           // live tets after the pass
   double seconds = 0.0;
   /// Of which each sweep (the bad-tet collapse counts with collapses).

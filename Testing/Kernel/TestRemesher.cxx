@@ -97,10 +97,13 @@ TEST(Remesher, UniformMetricGivesUnitEdgesAndKeepsTheCube)
     // tries at most its six edges.
     EXPECT_LE(c.swaps, c.swapCandidates) << FormatPassCounts(c);
     EXPECT_LE(c.swapEdgesTried, 6 * c.swapCandidates) << FormatPassCounts(c);
+    // A move needs a candidate point.
+    EXPECT_LE(c.moves, c.smoothCandidates) << FormatPassCounts(c);
   }
   // A cube this coarse for the metric has poor tets to swap in its first pass.
   EXPECT_GT(result.passes.front().swapCandidates, 0);
   EXPECT_GT(result.passes.front().swapEdgesTried, 0);
+  EXPECT_GT(result.passes.front().smoothCandidates, 0);
 }
 
 TEST(Remesher, AnisotropicMetricStaysValid)
