@@ -14,5 +14,6 @@ set(classes
   vtkSolutionMetricFilter)
 
 vtk_module_add_module(ParaAdapt::FiltersCore
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkParaAdaptStepTimer.h)
 vtk_module_link(ParaAdapt::FiltersCore PRIVATE ParaAdaptKernel)

@@ -2,9 +2,12 @@
 
 #include "ConformityReport.h"
 #include "Interface.h"
+#include "LevelAdapt.h"
+#include "MeshPacking.h"
 #include "TetMesh.h"
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
+#include "vtkParaAdaptStepTimer.h"
 
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
@@ -21,10 +24,12 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
+#include <cstring>
 #include <numeric>
 #include <sstream>
+#include <string>
 
 using paraadapt::GlobalId;
 using paraadapt::Index;
@@ -112,7 +117,8 @@ std::vector<char> MatchFacesAcrossRanks(
   // Record: 3 ids, side (0/1 for a tet face, -1 for a triangle), rank, 4t+f or triangle, ref.
   constexpr size_t W = 7;
   std::vector<std::vector<long long>> out(ranks);
-  auto send = [&](const std::array<GlobalId, 3>& g, long long side, long long id, long long ref) {
+  auto send = [&](const std::array<GlobalId, 3>& g, long long side, long long id, long long ref)
+  {
     auto& o = out[Exchange::OwnerOf(Exchange::Combine(Exchange::Combine(g[0], g[1]), g[2]), ranks)];
     o.insert(o.end(), { g[0], g[1], g[2], side, Exchange::RankOf(c), id, ref });
   };
@@ -153,7 +159,9 @@ std::vector<char> MatchFacesAcrossRanks(
   const size_t n = in.size() / W;
   std::vector<size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  auto key = [&](size_t i) { return std::array<long long, 3>{ in[W * i], in[W * i + 1], in[W * i + 2] }; };
+  auto key = [&](size_t i) {
+    return std::array<long long, 3>{ in[W * i], in[W * i + 1], in[W * i + 2] };
+  };
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key(a) < key(b); });
   // Replies: (kind 0, 4t+f) a cut face; (kind 1, 4t+f, ref) adopt a triangle; (kind 2, s) drop it.
   std::vector<std::vector<long long>> replies(ranks);
@@ -175,7 +183,8 @@ std::vector<char> MatchFacesAcrossRanks(
     }
     for (const long long* tri : triangles)
     {
-      const bool local = std::any_of(tets.begin(), tets.end(), [&](const long long* r) { return r[4] == tri[4]; });
+      const bool local =
+        std::any_of(tets.begin(), tets.end(), [&](const long long* r) { return r[4] == tri[4]; });
       if (!tets.empty() && !local)
       {
         replies[tets[0][4]].insert(replies[tets[0][4]].end(), { 1, tets[0][5], tri[6] });
@@ -225,13 +234,70 @@ vtkSmartPointer<vtkUnstructuredGrid> ToGrid(
   for (vtkIdType cell = 0; cell < nc; ++cell)
   {
     const bool isTet = cell < nt;
-    constrained->SetValue(cell, !isTet && refs->GetComponent(cell, 0) == paraadapt::ConstrainedFaceRef);
+    constrained->SetValue(
+      cell, !isTet && refs->GetComponent(cell, 0) == paraadapt::ConstrainedFaceRef);
     // Triangles have no id of their own across pieces: -1.
     cellIds->SetValue(cell, isTet ? tetIds[sourceTet[cell]] : -1);
   }
   grid->GetCellData()->AddArray(constrained);
   grid->GetCellData()->SetGlobalIds(cellIds);
   return grid;
+}
+
+/**
+ * The interfaces of all ranks on rank 0, as one grid (an empty one
+ * elsewhere): each rank packs its kernel mesh and its tets' global ids, and
+ * rank 0 merges the meshes by point global id before making the one grid.
+ * Through vtkDIYDataExchanger and vtkAppendFilter (MoveCells) this gather
+ * took 1.9 s of the filter's 3.5 s on 2 ranks for 5 M tets
+ * (Documentation/Benchmarks.md). Collective.
+ */
+vtkSmartPointer<vtkUnstructuredGrid> GatherOnRankZero(TetMesh side,
+  const std::vector<Index>& sourceTet, const std::vector<long long>& tetIds,
+  vtkMultiProcessController* c, std::string& error)
+{
+  const int rank = Exchange::RankOf(c), ranks = Exchange::RanksOf(c);
+  std::vector<long long> ids(static_cast<size_t>(side.NumberOfTets()));
+  for (size_t t = 0; t < ids.size(); ++t)
+  {
+    ids[t] = tetIds[sourceTet[t]];
+  }
+  if (rank != 0)
+  {
+    Exchange::SendBlob(c, paraadapt::PackMesh(side), 0);
+    const char* bytes = reinterpret_cast<const char*>(ids.data());
+    Exchange::SendBlob(c, std::vector<char>(bytes, bytes + ids.size() * sizeof(long long)), 0);
+    return vtkSmartPointer<vtkUnstructuredGrid>::New();
+  }
+  vtkParaAdaptStepTimer timer("GatherOnRankZero");
+  std::vector<TetMesh> pieces;
+  pieces.push_back(std::move(side));
+  for (int r = 1; r < ranks; ++r)
+  {
+    const std::vector<char> blob = Exchange::ReceiveBlob(c, r);
+    const std::vector<char> theirs = Exchange::ReceiveBlob(c, r);
+    TetMesh piece;
+    if (error.empty() && !paraadapt::UnpackMesh(blob.data(), blob.size(), piece, error))
+    {
+      error = "the interface from rank " + std::to_string(r) + " did not unpack: " + error;
+    }
+    pieces.push_back(std::move(piece));
+    timer.Mark("receive and unpack");
+    const size_t count = theirs.size() / sizeof(long long);
+    const size_t at = ids.size();
+    ids.resize(at + count);
+    std::memcpy(ids.data() + at, theirs.data(), count * sizeof(long long));
+  }
+  if (!error.empty())
+  {
+    return vtkSmartPointer<vtkUnstructuredGrid>::New();
+  }
+  // MergeByGlobalId appends the pieces' tets in order, so ids[t] is tet t's.
+  const TetMesh merged = paraadapt::MergeByGlobalId(pieces);
+  timer.Mark("merge");
+  std::vector<Index> identity(static_cast<size_t>(merged.NumberOfTets()));
+  std::iota(identity.begin(), identity.end(), Index(0));
+  return ToGrid(merged, identity, ids);
 }
 
 } // namespace
@@ -255,15 +321,18 @@ int vtkInterfaceExtractionFilter::RequestData(
   vtkUnstructuredGrid* interfaceOut = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkUnstructuredGrid* completedOut = vtkUnstructuredGrid::GetData(outputVector, 1);
   vtkMultiProcessController* c = this->Controller;
+  vtkParaAdaptStepTimer timer("InterfaceExtraction");
 
   vtkSmartPointer<vtkUnstructuredGrid> source = Exchange::WithGlobalIds(input, true, c);
+  timer.Mark("global ids");
   vtkDataArray* partition = this->GetInputArrayToProcess(0, source);
   TetMesh mesh;
   std::string error;
   std::vector<long long> cellOfTet;
   vtkParaAdaptMeshConverter::Options options;
   options.deriveBoundaryTriangles = false;
-  vtkDataArray* metric = source->GetPointData()->GetArray(vtkParaAdaptMeshConverter::MetricArrayName());
+  vtkDataArray* metric =
+    source->GetPointData()->GetArray(vtkParaAdaptMeshConverter::MetricArrayName());
   if (!partition && source->GetNumberOfCells() > 0)
   {
     error = "no partition cell array (run MeshPartition first)";
@@ -272,6 +341,7 @@ int vtkInterfaceExtractionFilter::RequestData(
   {
     vtkParaAdaptMeshConverter::ToTetMesh(source, metric, options, mesh, error, &cellOfTet);
   }
+  timer.Mark("conversion");
   std::vector<int> part(mesh.TetCapacity(), -1);
   for (size_t t = 0; error.empty() && t < cellOfTet.size(); ++t)
   {
@@ -294,12 +364,16 @@ int vtkInterfaceExtractionFilter::RequestData(
   const std::vector<long long> tetIds =
     vtkParaAdaptMeshConverter::GlobalIdsOfTets(source, cellOfTet, mesh);
   mesh.BuildAdjacency();
+  timer.Mark("adjacency");
 
   std::vector<int> firstPart;
   std::vector<char> several = paraadapt::PointsOfSeveralParts(mesh, part, &firstPart);
+  timer.Mark("points of several parts");
   MarkSharedAcrossRanks(mesh, firstPart, several, c);
+  timer.Mark("points shared across ranks");
   const std::vector<char> keep = paraadapt::TetsTouchingPoints(mesh, several);
   const std::vector<char> cut = MatchFacesAcrossRanks(mesh, keep, c);
+  timer.Mark("faces across ranks");
   this->UpdateProgress(0.5);
 
   std::vector<char> drop(keep.size());
@@ -308,15 +382,24 @@ int vtkInterfaceExtractionFilter::RequestData(
     drop[t] = mesh.IsTetAlive(static_cast<Index>(t)) && !keep[t];
   }
   std::vector<Index> interfaceTets, completedTets;
-  const TetMesh interfaceMesh = paraadapt::ExtractTets(
-    mesh, keep, &interfaceTets, paraadapt::ConstrainedFaceRef, &cut);
-  const TetMesh completed = paraadapt::ExtractTets(
-    mesh, drop, &completedTets, paraadapt::ConstrainedFaceRef, &cut);
-  auto interfaceGrid = ToGrid(interfaceMesh, interfaceTets, tetIds);
+  TetMesh interfaceMesh =
+    paraadapt::ExtractTets(mesh, keep, &interfaceTets, paraadapt::ConstrainedFaceRef, &cut);
+  const TetMesh completed =
+    paraadapt::ExtractTets(mesh, drop, &completedTets, paraadapt::ConstrainedFaceRef, &cut);
+  timer.Mark("extraction");
   completedOut->ShallowCopy(ToGrid(completed, completedTets, tetIds));
-  interfaceOut->ShallowCopy(this->GatherInterface
-      ? Exchange::MoveCells(interfaceGrid, std::vector<int>(interfaceGrid->GetNumberOfCells(), 0), c)
-      : interfaceGrid);
+  timer.Mark("completed grid");
+  interfaceOut->ShallowCopy(this->GatherInterface && Exchange::RanksOf(c) > 1
+      ? GatherOnRankZero(std::move(interfaceMesh), interfaceTets, tetIds, c, error)
+      : ToGrid(interfaceMesh, interfaceTets, tetIds));
+  timer.Mark("interface grid");
+  if (!error.empty())
+  {
+    // Only rank 0 unpacks: the other ranks' outputs are empty anyway.
+    vtkErrorMacro(<< error);
+    completedOut->Initialize();
+    return 0;
+  }
   return 1;
 }
 

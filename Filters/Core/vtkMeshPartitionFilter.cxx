@@ -7,6 +7,7 @@
 #include "vtkDistributedComponentCorrection.h"
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
+#include "vtkParaAdaptStepTimer.h"
 
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
@@ -25,9 +26,6 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdlib>
-#include <iostream>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -37,36 +35,6 @@ using paraadapt::TetMesh;
 
 vtkStandardNewMacro(vtkMeshPartitionFilter);
 
-namespace
-{
-/// Step times on stderr when PARAADAPT_TIMING is set (a profiling aid).
-class StepTimer
-{
-public:
-  explicit StepTimer(const char* filter)
-    : Filter(filter)
-    , On(std::getenv("PARAADAPT_TIMING") != nullptr)
-    , Last(std::chrono::steady_clock::now())
-  {
-  }
-  void Mark(const char* step)
-  {
-    if (!this->On)
-    {
-      return;
-    }
-    const auto now = std::chrono::steady_clock::now();
-    std::cerr << this->Filter << ": " << step << " "
-              << std::chrono::duration<double>(now - this->Last).count() << " s\n";
-    this->Last = now;
-  }
-
-private:
-  const char* Filter;
-  bool On;
-  std::chrono::steady_clock::time_point Last;
-};
-} // namespace
 vtkCxxSetObjectMacro(vtkMeshPartitionFilter, Controller, vtkMultiProcessController);
 
 namespace
@@ -228,7 +196,7 @@ int vtkMeshPartitionFilter::RequestData(
   const Collective all{ this->Controller,
     this->Controller ? this->Controller->GetNumberOfProcesses() : 1 };
   const int parts = this->NumberOfParts;
-  StepTimer timer("MeshPartition");
+  vtkParaAdaptStepTimer timer("MeshPartition");
 
   // Global ids tie pieces together; a serial mesh uses its own numbering.
   vtkSmartPointer<vtkUnstructuredGrid> source =

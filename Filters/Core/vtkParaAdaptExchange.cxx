@@ -1,4 +1,5 @@
 #include "vtkParaAdaptExchange.h"
+#include "vtkParaAdaptStepTimer.h"
 
 #include <vtkAppendFilter.h>
 #include <vtkCellData.h>
@@ -9,13 +10,14 @@
 #include <vtkGenerateGlobalIds.h>
 #include <vtkIdList.h>
 #include <vtkMultiProcessController.h>
-#include <vtkPointData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
 #include <cstring>
 
 std::vector<long long> vtkParaAdaptExchange::AllToAll(
@@ -55,8 +57,8 @@ std::vector<long long> vtkParaAdaptExchange::AllToAll(
       ds ? vtkTypeInt64Array::SafeDownCast(ds->GetFieldData()->GetArray("records")) : nullptr;
     if (values)
     {
-      received.insert(received.end(), values->GetPointer(0),
-        values->GetPointer(0) + values->GetNumberOfValues());
+      received.insert(
+        received.end(), values->GetPointer(0), values->GetPointer(0) + values->GetNumberOfValues());
     }
   }
   return received;
@@ -99,6 +101,7 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkParaAdaptExchange::MoveCells(vtkUnstruct
   {
     return grid;
   }
+  vtkParaAdaptStepTimer timer("MoveCells");
   std::vector<vtkNew<vtkIdList>> ids(ranks);
   for (vtkIdType cell = 0; cell < grid->GetNumberOfCells(); ++cell)
   {
@@ -114,9 +117,11 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkParaAdaptExchange::MoveCells(vtkUnstruct
     extract->Update();
     sendBuffer.emplace_back(extract->GetOutput());
   }
+  timer.Mark("extract");
   vtkNew<vtkDIYDataExchanger> exchanger;
   exchanger->SetController(controller);
   exchanger->AllToAll(sendBuffer, sendCounts, recvBuffer, recvCounts);
+  timer.Mark("exchange");
   vtkNew<vtkAppendFilter> append;
   append->MergePointsOn(); // by GlobalPointIds, which every piece carries
   for (auto& ds : recvBuffer)
@@ -132,7 +137,38 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkParaAdaptExchange::MoveCells(vtkUnstruct
     append->Update();
     result->ShallowCopy(append->GetOutput());
   }
+  timer.Mark("append");
   return result;
+}
+
+namespace
+{
+constexpr int SizeTag = 93071;
+constexpr int DataTag = 93072;
+constexpr vtkIdType Chunk = vtkIdType(1) << 28; // MPI counts are ints: send in 256 MB chunks
+} // namespace
+
+void vtkParaAdaptExchange::SendBlob(
+  vtkMultiProcessController* controller, const std::vector<char>& blob, int to)
+{
+  const vtkIdType size = static_cast<vtkIdType>(blob.size());
+  controller->Send(&size, 1, to, SizeTag);
+  for (vtkIdType at = 0; at < size; at += Chunk)
+  {
+    controller->Send(blob.data() + at, std::min(Chunk, size - at), to, DataTag);
+  }
+}
+
+std::vector<char> vtkParaAdaptExchange::ReceiveBlob(vtkMultiProcessController* controller, int from)
+{
+  vtkIdType size = 0;
+  controller->Receive(&size, 1, from, SizeTag);
+  std::vector<char> blob(static_cast<std::size_t>(size));
+  for (vtkIdType at = 0; at < size; at += Chunk)
+  {
+    controller->Receive(blob.data() + at, std::min(Chunk, size - at), from, DataTag);
+  }
+  return blob;
 }
 
 int vtkParaAdaptExchange::RankOf(vtkMultiProcessController* controller)

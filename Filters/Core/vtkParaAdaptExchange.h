@@ -51,6 +51,15 @@ public:
   static vtkSmartPointer<vtkUnstructuredGrid> MoveCells(vtkUnstructuredGrid* grid,
     const std::vector<int>& rankOfCell, vtkMultiProcessController* controller);
 
+  /**
+   * Point to point: sends `blob` to rank `to`, or receives the blob rank
+   * `from` sent, in chunks of 256 MB (MPI counts are ints). Each send needs
+   * its receive.
+   */
+  static void SendBlob(
+    vtkMultiProcessController* controller, const std::vector<char>& blob, int to);
+  static std::vector<char> ReceiveBlob(vtkMultiProcessController* controller, int from);
+
   /// This process's rank and the number of ranks; 0 and 1 without a controller.
   static int RankOf(vtkMultiProcessController* controller);
   static int RanksOf(vtkMultiProcessController* controller);

@@ -71,31 +71,12 @@ int UsableCores()
   return 0;
 }
 
-constexpr int SizeTag = 93071;
-constexpr int DataTag = 93072;
-constexpr vtkIdType Chunk = vtkIdType(1) << 28; // MPI counts are ints: send in 256 MB chunks
+/// The part counts and ids sent beside the packed parts.
+constexpr int CountTag = 93073;
 
 double Now()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-void SendBlob(vtkMultiProcessController* c, const std::vector<char>& blob, int to)
-{
-  const vtkIdType size = static_cast<vtkIdType>(blob.size());
-  c->Send(&size, 1, to, SizeTag);
-  for (vtkIdType at = 0; at < size; at += Chunk)
-    c->Send(blob.data() + at, std::min(Chunk, size - at), to, DataTag);
-}
-
-std::vector<char> ReceiveBlob(vtkMultiProcessController* c, int from)
-{
-  vtkIdType size = 0;
-  c->Receive(&size, 1, from, SizeTag);
-  std::vector<char> blob(static_cast<std::size_t>(size));
-  for (vtkIdType at = 0; at < size; at += Chunk)
-    c->Receive(blob.data() + at, std::min(Chunk, size - at), from, DataTag);
-  return blob;
 }
 
 /// Only when empty: a directory of the same name may hold a user's files.
@@ -633,7 +614,7 @@ int vtkParallelAdaptFilter::RequestData(
       gathered.push_back(std::move(work.interface));
       for (int r = 1; r < ranks; ++r)
       {
-        const std::vector<char> blob = ReceiveBlob(c, r);
+        const std::vector<char> blob = Exchange::ReceiveBlob(c, r);
         TetMesh m;
         if (!paraadapt::UnpackMesh(blob.data(), blob.size(), m, error))
           vtkErrorMacro(<< "interface from rank " << r << ": " << error);
@@ -643,7 +624,7 @@ int vtkParallelAdaptFilter::RequestData(
     }
     else
     {
-      SendBlob(c, paraadapt::PackMesh(work.interface), 0);
+      Exchange::SendBlob(c, paraadapt::PackMesh(work.interface), 0);
       work.interface = TetMesh();
     }
     int nextParts = 0;
@@ -691,7 +672,7 @@ int vtkParallelAdaptFilter::RequestData(
       for (int p = 0; p < parts; ++p)
         ++counts[static_cast<long long>(p) * ranks / parts];
       for (int r = 1; r < ranks; ++r)
-        c->Send(&counts[r], 1, r, SizeTag);
+        c->Send(&counts[r], 1, r, CountTag);
       for (int p = 0; p < parts; ++p)
       {
         const int to = static_cast<int>(static_cast<long long>(p) * ranks / parts);
@@ -702,8 +683,8 @@ int vtkParallelAdaptFilter::RequestData(
         }
         else
         {
-          c->Send(&p, 1, to, SizeTag);
-          SendBlob(c, paraadapt::PackMesh(pieces[p]), to);
+          c->Send(&p, 1, to, CountTag);
+          Exchange::SendBlob(c, paraadapt::PackMesh(pieces[p]), to);
         }
         pieces[p] = TetMesh();
       }
@@ -711,12 +692,12 @@ int vtkParallelAdaptFilter::RequestData(
     else
     {
       int count = 0;
-      c->Receive(&count, 1, 0, SizeTag);
+      c->Receive(&count, 1, 0, CountTag);
       for (int k = 0; k < count; ++k)
       {
         int id = 0;
-        c->Receive(&id, 1, 0, SizeTag);
-        const std::vector<char> blob = ReceiveBlob(c, 0);
+        c->Receive(&id, 1, 0, CountTag);
+        const std::vector<char> blob = Exchange::ReceiveBlob(c, 0);
         TetMesh m;
         if (!paraadapt::UnpackMesh(blob.data(), blob.size(), m, error))
           vtkErrorMacro(<< "part " << id << " from rank 0: " << error);
@@ -740,7 +721,7 @@ int vtkParallelAdaptFilter::RequestData(
     {
       for (int r = 1; r < ranks; ++r)
       {
-        const std::vector<char> theirs = ReceiveBlob(c, r);
+        const std::vector<char> theirs = Exchange::ReceiveBlob(c, r);
         std::istringstream lines(std::string(theirs.begin(), theirs.end()));
         for (std::string line; std::getline(lines, line);)
           if (!line.empty())
@@ -748,7 +729,7 @@ int vtkParallelAdaptFilter::RequestData(
       }
     }
     else
-      SendBlob(c, blob, 0);
+      Exchange::SendBlob(c, blob, 0);
   }
   if (!failed && rank == 0)
   {

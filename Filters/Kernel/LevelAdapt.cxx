@@ -321,26 +321,38 @@ TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces)
   out.BuildAdjacency();
 
   // Constrained faces that are interior now (the cuts between the pieces):
-  // their triangles go. Only the constrained faces are hashed, not every face.
+  // their triangles go. Only the constrained faces are hashed, and only the
+  // interior faces whose three points are on one are looked up (a lookup
+  // per interior face cost most of the merge of a 1.5 M-tet interface).
   std::unordered_set<FaceKey, FaceKeyHash> constrained, interior;
+  std::vector<char> onConstrained(static_cast<std::size_t>(out.NumberOfPoints()), 0);
   for (const Tri& tri : triangles)
     if (IsConstrainedRef(tri.ref))
+    {
       constrained.insert(SortedFace(tri.v));
+      for (const Index p : tri.v)
+        onConstrained[p] = 1;
+    }
   for (Index t = 0; !constrained.empty() && t < out.TetCapacity(); ++t)
   {
+    const Index* v = out.Tet(t);
+    if (onConstrained[v[0]] + onConstrained[v[1]] + onConstrained[v[2]] + onConstrained[v[3]] < 3)
+      continue;
     for (int f = 0; f < 4; ++f)
     {
       if (out.tetNeighbors[4 * t + f] == InvalidIndex || out.tetNeighbors[4 * t + f] / 4 < t)
         continue;
-      const Index* v = out.Tet(t);
       const Index face[3] = { v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
         v[TetMesh::FaceVertex(f, 2)] };
+      if (!onConstrained[face[0]] || !onConstrained[face[1]] || !onConstrained[face[2]])
+        continue;
       const FaceKey key = SortedFace(face);
       if (constrained.count(key))
         interior.insert(key);
     }
   }
   std::unordered_set<FaceKey, FaceKeyHash> kept; // key with the parity and sign folded in
+  kept.reserve(triangles.size());
   for (const Tri& tri : triangles)
   {
     FaceKey key = SortedFace(tri.v);
