@@ -245,10 +245,13 @@ int vtkMeshPartitionFilter::RequestData(
     all.Reduce(work.empty() ? 0.0 : *std::max_element(work.begin(), work.end()),
       vtkCommunicator::MAX_OP);
   const std::vector<std::int64_t> quantized = paraadapt::QuantizeWork(work, maxWork, tets);
+  timer.Mark("work");
   std::vector<int> part;
   if (this->Method == HILBERT)
   {
-    paraadapt::CutOrderedWork(HilbertOrderKeys(mesh, tetIds, all), quantized, parts,
+    std::vector<paraadapt::OrderKey> keys = HilbertOrderKeys(mesh, tetIds, all);
+    timer.Mark("order keys");
+    paraadapt::CutOrderedWork(keys, quantized, parts,
       [&](std::vector<std::int64_t>& v) {
         std::vector<long long> w(v.begin(), v.end());
         all.SumInPlace(w);

@@ -151,8 +151,17 @@ std::vector<std::int64_t> QuantizeWork(
     const double room = std::log2(std::ldexp(1.0, 61) / static_cast<double>(globalCount));
     exponent = static_cast<int>(std::floor(room - std::log2(globalMax)));
   }
-  const int first = exponent / 2, second = exponent - first;
   std::vector<std::int64_t> q(work.size());
+  if (std::abs(exponent) <= 1000)
+  {
+    // 2^e is a normal double: one exact multiply (two ldexp calls per tet
+    // cost more than the cut on 2.5 M tets), the same values as below.
+    const double scale = std::ldexp(1.0, exponent);
+    for (size_t i = 0; i < work.size(); ++i)
+      q[i] = 1 + static_cast<std::int64_t>(std::llround(std::max(0.0, work[i]) * scale));
+    return q;
+  }
+  const int first = exponent / 2, second = exponent - first;
   for (size_t i = 0; i < work.size(); ++i)
   {
     const double w = std::ldexp(std::ldexp(std::max(0.0, work[i]), first), second);

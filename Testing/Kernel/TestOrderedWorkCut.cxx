@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <random>
 #include <condition_variable>
@@ -184,4 +186,36 @@ TEST(OrderedWorkCut, QuantizedWorkIsPositiveAndProportional)
   EXPECT_EQ(q[3], 1);
   EXPECT_NEAR(static_cast<double>(q[2] - 1) / (q[1] - 1), 2.0, 1e-12);
   EXPECT_LT(static_cast<double>(q[2]) * 1e9, std::ldexp(1.0, 62));
+}
+
+TEST(OrderedWorkCut, QuantizedWorkIsTheWorkScaledByAPowerOfTwoAndRounded)
+{
+  // Work from tiny to the maximum, for a maximum of ordinary size (one
+  // multiply by 2^e) and of extreme sizes (e beyond a double's range: two
+  // half steps). Each value must be 1 + round(w 2^e), with e the largest
+  // exponent keeping count * (max 2^e + 2) under 2^62.
+  std::uint64_t seed = 12345;
+  const auto next = [&seed]
+  {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) / 9007199254740992.0; // [0, 1)
+  };
+  for (const double max : { 2.0, 3.7e5, 1e-300, 1e300 })
+  {
+    std::vector<double> work = { 0.0, max, max * 0.5, max * 1e-20 };
+    for (int i = 0; i < 2000; ++i)
+      work.push_back(max * std::pow(next(), 1.0 + 40.0 * next()));
+    const std::int64_t count = 1000;
+    const std::vector<std::int64_t> q = QuantizeWork(work, max, count);
+    const int e = static_cast<int>(
+      std::floor(std::log2(std::ldexp(1.0, 61) / static_cast<double>(count)) - std::log2(max)));
+    for (size_t i = 0; i < work.size(); ++i)
+    {
+      // 2^e as a long double: exact for every e here (its exponent range is wider).
+      const long double scaled = static_cast<long double>(work[i]) * std::ldexp(1.0L, e);
+      ASSERT_EQ(q[i], 1 + std::llround(scaled)) << "max " << max << ", work " << work[i];
+    }
+    EXPECT_LT(static_cast<double>(q[1]) * count, std::ldexp(1.0, 62));
+    EXPECT_GT(static_cast<double>(q[1]) * count, std::ldexp(1.0, 59)) << "max " << max;
+  }
 }
