@@ -62,6 +62,9 @@ def main():
                    help="fewest output tets per part from level 2 on (the paper: 100000)")
     p.add_argument("--no-cavity-correction", action="store_true",
                    help="interfaces of the vertex balls only, without the cavities of section 3.4")
+    p.add_argument("--interface-layers", type=int, default=1, choices=range(1, 5),
+                   help="layers of tets in each next interface (1: the paper's; 2 gives the next "
+                        "level more room beside the frozen faces, for more work)")
     p.add_argument("--hmin", type=float, default=0.0)
     p.add_argument("--hmax", type=float, default=0.0)
     p.add_argument("--gradation", type=float, default=0.0, help="as Mmg's -hgrad (0 = none)")
@@ -121,7 +124,8 @@ def main():
     adapt = ParallelAdapt(Input=mesh, Metric=["POINTS", "metric"], FileName=args.output,
                           Overwrite=int(args.overwrite), ThreadsPerRank=args.threads,
                           MinimumTetsPerPart=args.min_tets_per_part, MaximumNumberOfLevels=args.levels,
-                          CavityCorrection=int(not args.no_cavity_correction), Hmin=args.hmin,
+                          CavityCorrection=int(not args.no_cavity_correction),
+                          InterfaceLayers=args.interface_layers, Hmin=args.hmin,
                           Hmax=args.hmax, Gradation=args.gradation, OutputMesh=0,
                           SingleFile=int(args.single_file), Verbosity=1)
     adapt.UpdatePipeline()

@@ -451,6 +451,7 @@ int vtkParallelAdaptFilter::RequestData(
   options.minTetsPerPart = this->MinimumTetsPerPart;
   options.maxLevels = this->MaximumNumberOfLevels;
   options.cavityCorrection = this->CavityCorrection;
+  options.interfaceLayers = this->InterfaceLayers;
   options.remesh.hmin = this->Hmin;
   options.remesh.hmax = this->Hmax;
   options.remesh.gradation = this->Gradation;
@@ -840,6 +841,7 @@ void vtkParallelAdaptFilter::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "MinimumTetsPerPart: " << this->MinimumTetsPerPart << "\n"
      << indent << "MaximumNumberOfLevels: " << this->MaximumNumberOfLevels << "\n"
      << indent << "CavityCorrection: " << this->CavityCorrection << "\n"
+     << indent << "InterfaceLayers: " << this->InterfaceLayers << "\n"
      << indent << "OutputMesh: " << this->OutputMesh << "\n"
      << indent << "SingleFile: " << this->SingleFile << "\n"
      << indent << "Verbosity: " << this->Verbosity << "\n";

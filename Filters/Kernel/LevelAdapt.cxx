@@ -94,8 +94,24 @@ void DropMirroredTriangles(TetMesh& mesh)
   }
 }
 
+namespace
+{
+/// Adds to `keep` the tets sharing a point with a kept tet.
+void AddLayer(const TetMesh& part, std::vector<char>& keep)
+{
+  std::vector<char> points(part.NumberOfPoints(), 0);
+  for (Index t = 0; t < part.TetCapacity(); ++t)
+    if (keep[t])
+      for (int k = 0; k < 4; ++k)
+        points[part.Tet(t)[k]] = 1;
+  const std::vector<char> touching = TetsTouchingPoints(part, points);
+  for (Index t = 0; t < part.TetCapacity(); ++t)
+    keep[t] |= touching[t];
+}
+} // namespace
+
 std::vector<char> NextInterfaceTets(
-  const TetMesh& part, const RemeshOptions& options, bool cavityCorrection)
+  const TetMesh& part, const RemeshOptions& options, bool cavityCorrection, int layers)
 {
   std::vector<char> onCut(part.NumberOfPoints(), 0);
   bool anyCut = false;
@@ -110,8 +126,14 @@ std::vector<char> NextInterfaceTets(
   }
   std::vector<char> keep =
     anyCut ? TetsTouchingPoints(part, onCut) : std::vector<char>(part.TetCapacity(), 0);
-  if (!anyCut || !cavityCorrection)
+  if (!anyCut)
     return keep;
+  if (!cavityCorrection)
+  {
+    for (int layer = 1; layer < layers; ++layer)
+      AddLayer(part, keep);
+    return keep;
+  }
 
   // §3.4: simulate the next level's operations on the interface's edges.
   std::vector<char> grownBall(part.NumberOfPoints(), 0);
@@ -153,6 +175,8 @@ std::vector<char> NextInterfaceTets(
     keep[t] |= balls[t];
   for (const Index t : cavityTets)
     keep[t] = 1;
+  for (int layer = 1; layer < layers; ++layer)
+    AddLayer(part, keep);
   return keep;
 }
 
@@ -240,7 +264,8 @@ bool AdaptPart(TetMesh& part, const LevelAdaptOptions& options, int level, int p
     if (id < 0)
       id = next++;
 
-  std::vector<char> keep = NextInterfaceTets(part, options.remesh, options.cavityCorrection);
+  std::vector<char> keep =
+    NextInterfaceTets(part, options.remesh, options.cavityCorrection, options.interfaceLayers);
   const bool anyInterface = std::any_of(keep.begin(), keep.end(), [](char k) { return k != 0; });
   if (!anyInterface)
   {

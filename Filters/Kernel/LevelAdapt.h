@@ -33,6 +33,13 @@ struct LevelAdaptOptions
   /// level 3 of a 1 M-tet loop in 16 parts (Documentation/Benchmarks.md).
   PartitionMethod interfaceMethod = PartitionMethod::BFSRestartHilbert;
   bool cavityCorrection = true; // enlarge interfaces by the cavities of §3.4
+  /// Layers of tets in each next interface: 1 is the paper's (the balls of
+  /// the cut's vertices, with the correction), each more adds the tets
+  /// sharing a point with it. Thin interfaces between frozen faces leave the
+  /// next level little room: a 1 M-tet loop in 16 parts of 30 000 tets had
+  /// 0.9-1.0 point fewer unit edges than the serial remesher with 1 layer,
+  /// none fewer with 2, for 20-25 % more time (Documentation/Benchmarks.md).
+  int interfaceLayers = 1;
   /// New point ids start here (above every input id); see NewPointIdBase.
   GlobalId firstNewId = 0;
 };
@@ -89,11 +96,13 @@ void DropMirroredTriangles(TetMesh& mesh);
  * level will need around the edges of those tets: both end balls of an edge
  * shorter than options.collapseLength (a collapse), the Delaunay cavity of
  * the metric midpoint of an edge longer than options.splitLength (an
- * insertion; its end balls when the cavity cannot be built). Needs adjacency
- * and the metric. O(capacity) flags plus the interface's edges.
+ * insertion; its end balls when the cavity cannot be built). Each of the
+ * `layers` beyond the first then adds the tets sharing a point with those
+ * kept. Needs adjacency and the metric. O(capacity) flags per layer plus the
+ * interface's edges.
  */
 std::vector<char> NextInterfaceTets(
-  const TetMesh& part, const RemeshOptions& options, bool cavityCorrection);
+  const TetMesh& part, const RemeshOptions& options, bool cavityCorrection, int layers = 1);
 
 /// Renumbers points along the Hilbert curve (ties by coordinates), then tets
 /// and triangles by their sorted vertices: the order then depends on the

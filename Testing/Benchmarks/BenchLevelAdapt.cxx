@@ -6,7 +6,7 @@
 //                   <input.mesh | cube:n> <serial adaptations first>
 //                   <parts> <threads> [min tets per part = 100000] [serial:
 //                   1/0] [work mode = Anisotropic] [interface method =
-//                   BFSRestartHilbert]
+//                   BFSRestartHilbert] [interface layers = 1]
 //
 // The input is first adapted serially the given number of times (a start
 // close to the metric, like a solver's adaptation loop); then one more
@@ -21,6 +21,7 @@
 #include "MeshFixtures.h"
 #include "Remesher.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -76,7 +77,8 @@ int main(int argc, char** argv)
     std::cerr << "usage: " << argv[0]
               << " <metric> <complexity> <input.mesh|cube:n> <serial "
                  "adaptations> <parts> <threads>"
-                 " [min tets per part] [serial 1/0] [work mode] [interface method]\n";
+                 " [min tets per part] [serial 1/0] [work mode] [interface method]"
+                 " [interface layers]\n";
     return 2;
   }
   AnalyticMetricKind kind;
@@ -107,6 +109,8 @@ int main(int argc, char** argv)
     std::cerr << "interface method: Hilbert, BFS, BFSRestart or BFSRestartHilbert\n";
     return 2;
   }
+  if (argc > 11)
+    options.interfaceLayers = std::max(1, std::atoi(argv[11]));
 
   TetMesh mesh;
   std::string error;

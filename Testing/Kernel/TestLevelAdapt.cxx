@@ -209,6 +209,47 @@ TEST(LevelAdapt, CavityCorrectionEnlargesTheInterfaceWhereTheMeshIsTooCoarse)
   EXPECT_EQ(std::count(none.begin(), none.end(), 1), 0);
 }
 
+TEST(LevelAdapt, EachInterfaceLayerAddsTheTetsSharingAPointWithTheLast)
+{
+  TetMesh mesh = MakeCubeMesh(8);
+  SetUniformMetric(mesh, 0.125);
+  std::vector<int> part(mesh.TetCapacity());
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    part[t] = mesh.PointPtr(mesh.Tet(t)[0])[0] < 0.5 ? 0 : 1;
+  std::vector<TetMesh> pieces = ExtractParts(mesh, part, 2);
+  const TetMesh& piece = pieces[0];
+  const RemeshOptions options;
+  for (const bool correction : { false, true })
+  {
+    std::vector<char> previous = NextInterfaceTets(piece, options, correction, 1);
+    for (int layers = 2; layers <= 3; ++layers)
+    {
+      const std::vector<char> grown = NextInterfaceTets(piece, options, correction, layers);
+      // Exactly the tets with a point of a tet of the layer before.
+      std::vector<char> points(piece.NumberOfPoints(), 0);
+      for (Index t = 0; t < piece.TetCapacity(); ++t)
+        if (previous[t])
+          for (int k = 0; k < 4; ++k)
+            points[piece.Tet(t)[k]] = 1;
+      int added = 0;
+      for (Index t = 0; t < piece.TetCapacity(); ++t)
+      {
+        const Index* v = piece.Tet(t);
+        const bool near = points[v[0]] || points[v[1]] || points[v[2]] || points[v[3]];
+        EXPECT_EQ(grown[t] != 0, near) << "tet " << t << ", " << layers << " layers";
+        added += grown[t] && !previous[t];
+      }
+      EXPECT_GT(added, 0) << layers << " layers, correction " << correction;
+      previous = grown;
+    }
+  }
+  // No cut, no interface, however many layers.
+  TetMesh whole = MakeCubeMesh(2);
+  SetUniformMetric(whole, 0.3);
+  const std::vector<char> none = NextInterfaceTets(whole, options, true, 3);
+  EXPECT_EQ(std::count(none.begin(), none.end(), 1), 0);
+}
+
 TEST(LevelAdapt, NewPointIdsAreDisjointAcrossPartsAndLevels)
 {
   EXPECT_EQ(NewPointIdBase(100, 1, 0), 100);
