@@ -4,6 +4,7 @@
 #include "ConnectedComponents.h"
 #include "TetMesh.h"
 #include "vtkParaAdaptExchange.h"
+#include "vtkParaAdaptStepTimer.h"
 
 #include <vtkCommunicator.h>
 #include <vtkMultiProcessController.h>
@@ -200,9 +201,11 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
   Context ctx{ controller, controller ? controller->GetNumberOfProcesses() : 1,
     controller ? controller->GetLocalProcessId() : 0, {} };
 
+  vtkParaAdaptStepTimer timer("ComponentCorrection");
   // Components of the parts in this piece, and their totals.
   std::vector<Index> component, front;
   const Index nc = paraadapt::LabelComponents(mesh, part, component, front);
+  timer.Mark("labels");
   std::vector<long long> counts(ctx.ranks, 0), mine(ctx.ranks, 0);
   mine[ctx.rank] = nc;
   if (ctx.ranks > 1)
@@ -250,6 +253,7 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
       out.insert(out.end(), { g[0], g[1], g[2], ctx.rank, c, 0 });
     }
   }
+  timer.Mark("nodes, links and boundary faces");
   // Triangles take the part of their tet: here if it is local, else through the owner.
   Result result;
   result.trianglePart.assign(mesh.TriangleCapacity(), -1);
@@ -276,8 +280,10 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
     out.insert(out.end(), { g[0], g[1], g[2], ctx.rank, -1 - s, -1 });
   }
 
+  timer.Mark("triangles");
   // Owner side: faces met on two ranks link their components; triangles learn their tet.
   std::vector<long long> received = Exchange::AllToAll(faces, controller);
+  timer.Mark("face exchange");
   const size_t nf = received.size() / FaceWidth;
   std::vector<size_t> order(nf);
   std::iota(order.begin(), order.end(), 0);
@@ -321,6 +327,7 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
     triangleNode[answers[i]] = answers[i + 1];
   }
 
+  timer.Mark("face matching");
   // The graph on rank 0, its correction broadcast back.
   std::vector<long long> allLinks = links;
   allLinks.insert(allLinks.end(), crossLinks.begin(), crossLinks.end());
@@ -335,6 +342,7 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
   ctx.Broadcast(newPart);
   ctx.Broadcast(result.componentsBefore);
   ctx.Broadcast(result.componentsAfter);
+  timer.Mark("graph on rank 0");
 
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {
@@ -361,6 +369,7 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
       }
     }
   }
+  timer.Mark("parts");
   result.interfaceFaces = interface;
   if (ctx.ranks > 1)
   {
