@@ -277,7 +277,7 @@ vtkSmartPointer<vtkUnstructuredGrid> GatherOnRankZero(TetMesh side,
     const std::vector<char> blob = Exchange::ReceiveBlob(c, r);
     const std::vector<char> theirs = Exchange::ReceiveBlob(c, r);
     TetMesh piece;
-    if (error.empty() && !paraadapt::UnpackMesh(blob.data(), blob.size(), piece, error))
+    if (error.empty() && !paraadapt::UnpackMesh(blob.data(), blob.size(), piece, error, false))
     {
       error = "the interface from rank " + std::to_string(r) + " did not unpack: " + error;
     }

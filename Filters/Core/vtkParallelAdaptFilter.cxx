@@ -617,7 +617,7 @@ int vtkParallelAdaptFilter::RequestData(
       {
         const std::vector<char> blob = Exchange::ReceiveBlob(c, r);
         TetMesh m;
-        if (!paraadapt::UnpackMesh(blob.data(), blob.size(), m, error))
+        if (!paraadapt::UnpackMesh(blob.data(), blob.size(), m, error, false))
           vtkErrorMacro(<< "interface from rank " << r << ": " << error);
         gathered.push_back(std::move(m));
       }

@@ -69,7 +69,8 @@ std::vector<char> PackMesh(const TetMesh& mesh)
   return out;
 }
 
-bool UnpackMesh(const char* data, std::size_t size, TetMesh& mesh, std::string& error)
+bool UnpackMesh(
+  const char* data, std::size_t size, TetMesh& mesh, std::string& error, bool adjacency)
 {
   Reader in{ data, size };
   std::uint64_t header[6];
@@ -108,7 +109,8 @@ bool UnpackMesh(const char* data, std::size_t size, TetMesh& mesh, std::string& 
         mesh = TetMesh();
         return false;
       }
-  mesh.BuildAdjacency();
+  if (adjacency)
+    mesh.BuildAdjacency();
   return true;
 }
 } // namespace paraadapt

@@ -15,9 +15,11 @@ namespace paraadapt
 /// build). Holes are dropped; the adjacency is not sent.
 std::vector<char> PackMesh(const TetMesh& mesh);
 
-/// The inverse of PackMesh, with the adjacency built. Returns false with
-/// `error` on a buffer that is not one (wrong size, ids out of range).
-bool UnpackMesh(const char* data, std::size_t size, TetMesh& mesh, std::string& error);
+/// The inverse of PackMesh, with the adjacency built unless `adjacency` is
+/// false (a piece about to be merged, which builds its own). Returns false
+/// with `error` on a buffer that is not one (wrong size, ids out of range).
+bool UnpackMesh(
+  const char* data, std::size_t size, TetMesh& mesh, std::string& error, bool adjacency = true);
 } // namespace paraadapt
 
 #endif

@@ -415,6 +415,12 @@ TEST(LevelAdapt, PackedMeshesComeBackWhole)
   EXPECT_EQ(back.metric, mesh.metric);
   EXPECT_EQ(back.pointGlobalIds, mesh.pointGlobalIds);
   EXPECT_TRUE(back.HasAdjacency());
+  // Without adjacency (a piece to be merged): the same mesh, no neighbours.
+  TetMesh bare;
+  ASSERT_TRUE(UnpackMesh(packed.data(), packed.size(), bare, error, false)) << error;
+  EXPECT_EQ(bare.tetVertices, back.tetVertices);
+  EXPECT_EQ(bare.triVertices, back.triVertices);
+  EXPECT_FALSE(bare.HasAdjacency());
   EXPECT_FALSE(UnpackMesh(packed.data(), packed.size() - 1, back, error));
   EXPECT_FALSE(UnpackMesh(packed.data() + 8, packed.size() - 8, back, error));
   std::vector<char> corrupt = packed;
