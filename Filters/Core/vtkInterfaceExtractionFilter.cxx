@@ -387,12 +387,14 @@ int vtkInterfaceExtractionFilter::RequestData(
   const TetMesh completed =
     paraadapt::ExtractTets(mesh, drop, &completedTets, paraadapt::ConstrainedFaceRef, &cut);
   timer.Mark("extraction");
-  completedOut->ShallowCopy(ToGrid(completed, completedTets, tetIds));
-  timer.Mark("completed grid");
+  // The interface first: the other ranks send theirs before making their
+  // completed grids, so rank 0 does not wait for those.
   interfaceOut->ShallowCopy(this->GatherInterface && Exchange::RanksOf(c) > 1
       ? GatherOnRankZero(std::move(interfaceMesh), interfaceTets, tetIds, c, error)
       : ToGrid(interfaceMesh, interfaceTets, tetIds));
   timer.Mark("interface grid");
+  completedOut->ShallowCopy(ToGrid(completed, completedTets, tetIds));
+  timer.Mark("completed grid");
   if (!error.empty())
   {
     // Only rank 0 unpacks: the other ranks' outputs are empty anyway.
