@@ -12,9 +12,12 @@ cmake --build "$build" -j "$(nproc)"
 
 plugin="$build/lib/paraview-5.11/plugins/ParaAdapt/ParaAdapt.so"
 mkdir -p "$build/main"
+# Transparent huge pages for glibc's large blocks: the filters' big arrays
+# then fault in 2 MB at a time (README, "Huge pages").
+export GLIBC_TUNABLES=glibc.malloc.hugetlb=1
 # The parallel adaptation of the Pragmatic cube (49 k tets) to the UGAWG
 # cube-linear metric at complexity 30 000 (about 340 k tets), on 2 ranks.
-mpiexec --allow-run-as-root --oversubscribe -n 2 \
+mpiexec --allow-run-as-root --oversubscribe -x GLIBC_TUNABLES -n 2 \
   pvbatch scripts/paraadapt_main.py --plugin "$plugin" \
   --input Data/pragmatic-cube-linear.meshb --metric cube-linear --complexity 30000 \
   --output "$build/main/cube-linear-adapted.pvtu" --overwrite
