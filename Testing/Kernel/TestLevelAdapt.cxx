@@ -101,16 +101,21 @@ LoopRun AdaptCube(int n, double h, int parts, int threads, double minTets = 50.0
     });
   return run;
 }
+/// The two halves x < 0.5 and x >= 0.5 (by each tet's first vertex) of `mesh`.
+std::vector<TetMesh> HalvesOf(const TetMesh& mesh)
+{
+  std::vector<int> part(mesh.TetCapacity());
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    part[t] = mesh.PointPtr(mesh.Tet(t)[0])[0] < 0.5 ? 0 : 1;
+  return ExtractParts(mesh, part, 2);
+}
 } // namespace
 
 TEST(LevelAdapt, ExtractPartsThenMergeGivesTheMeshBack)
 {
   TetMesh mesh = MakeCubeMesh(4);
   SetUniformMetric(mesh, 0.3);
-  std::vector<int> part(mesh.TetCapacity());
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    part[t] = mesh.PointPtr(mesh.Tet(t)[0])[0] < 0.5 ? 0 : 1;
-  std::vector<TetMesh> pieces = ExtractParts(mesh, part, 2);
+  std::vector<TetMesh> pieces = HalvesOf(mesh);
   ASSERT_EQ(pieces.size(), 2u);
   EXPECT_GT(CountRef(pieces[0], CutFaceRef), 0);
   EXPECT_EQ(CountRef(pieces[0], CutFaceRef), CountRef(pieces[1], CutFaceRef));
@@ -184,10 +189,7 @@ TEST(LevelAdapt, CavityCorrectionEnlargesTheInterfaceWhereTheMeshIsTooCoarse)
   // everywhere), on a part wide enough for the cavities to stay near the cut.
   TetMesh mesh = MakeCubeMesh(8);
   SetUniformMetric(mesh, 0.08);
-  std::vector<int> part(mesh.TetCapacity());
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    part[t] = mesh.PointPtr(mesh.Tet(t)[0])[0] < 0.5 ? 0 : 1;
-  std::vector<TetMesh> pieces = ExtractParts(mesh, part, 2);
+  std::vector<TetMesh> pieces = HalvesOf(mesh);
   const RemeshOptions options;
   const std::vector<char> plain = NextInterfaceTets(pieces[0], options, false);
   const std::vector<char> corrected = NextInterfaceTets(pieces[0], options, true);
@@ -213,10 +215,7 @@ TEST(LevelAdapt, EachInterfaceLayerAddsTheTetsSharingAPointWithTheLast)
 {
   TetMesh mesh = MakeCubeMesh(8);
   SetUniformMetric(mesh, 0.125);
-  std::vector<int> part(mesh.TetCapacity());
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    part[t] = mesh.PointPtr(mesh.Tet(t)[0])[0] < 0.5 ? 0 : 1;
-  std::vector<TetMesh> pieces = ExtractParts(mesh, part, 2);
+  std::vector<TetMesh> pieces = HalvesOf(mesh);
   const TetMesh& piece = pieces[0];
   const RemeshOptions options;
   for (const bool correction : { false, true })
