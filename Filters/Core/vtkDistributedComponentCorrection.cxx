@@ -227,6 +227,13 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
   }
   std::vector<long long> links;       // graph node pairs of faces between components
   std::vector<std::vector<long long>> faces(ctx.ranks);
+  // Faces and triangles outside every other rank's box meet nothing there.
+  const vtkParaAdaptExchange::RankBoxes boxes(mesh.coords, controller);
+  const auto elsewhere = [&](Index a, Index b, Index c)
+  {
+    const double* x[3] = { mesh.PointPtr(a), mesh.PointPtr(b), mesh.PointPtr(c) };
+    return boxes.OnAnotherRank(x, 3);
+  };
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {
     if (!mesh.IsTetAlive(t))
@@ -248,7 +255,13 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
         }
         continue;
       }
-      const auto g = SortedFace(mesh, mesh.Tet(t), f);
+      const Index* v = mesh.Tet(t);
+      if (!elsewhere(v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
+            v[TetMesh::FaceVertex(f, 2)]))
+      {
+        continue;
+      }
+      const auto g = SortedFace(mesh, v, f);
       auto& out = faces[OwnerOfFace(g, ctx.ranks)];
       out.insert(out.end(), { g[0], g[1], g[2], ctx.rank, c, 0 });
     }
@@ -274,6 +287,11 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
     {
       triangleNode[s] = offset + component[t];
       continue;
+    }
+    const Index* u = mesh.Triangle(s);
+    if (!elsewhere(u[0], u[1], u[2]))
+    {
+      continue; // no tet here, none elsewhere: no part
     }
     const auto g = SortedTriangle(mesh, s);
     auto& out = faces[OwnerOfFace(g, ctx.ranks)];

@@ -44,7 +44,7 @@ namespace
 /// Points of several parts, also when the parts meet on another rank: piece
 /// boundary points tell the owner of their id the part they see here.
 void MarkSharedAcrossRanks(const TetMesh& mesh, const std::vector<int>& firstPart,
-  std::vector<char>& several, vtkMultiProcessController* c)
+  std::vector<char>& several, const Exchange::RankBoxes& boxes, vtkMultiProcessController* c)
 {
   const int ranks = Exchange::RanksOf(c);
   if (ranks < 2)
@@ -55,7 +55,8 @@ void MarkSharedAcrossRanks(const TetMesh& mesh, const std::vector<int>& firstPar
   std::vector<std::vector<long long>> out(ranks);
   for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
   {
-    if (boundary[p] && firstPart[p] >= 0)
+    const double* x = mesh.PointPtr(p);
+    if (boundary[p] && firstPart[p] >= 0 && boxes.OnAnotherRank(&x, 1))
     {
       const GlobalId g = mesh.pointGlobalIds[p];
       auto& o = out[Exchange::OwnerOf(g, ranks)];
@@ -105,8 +106,8 @@ std::array<GlobalId, 3> GlobalFace(const TetMesh& mesh, Index a, Index b, Index 
  * (a redistribution may separate them) move to that rank, so that they end up
  * on the side of their tet.
  */
-std::vector<char> MatchFacesAcrossRanks(
-  TetMesh& mesh, const std::vector<char>& keep, vtkMultiProcessController* c)
+std::vector<char> MatchFacesAcrossRanks(TetMesh& mesh, const std::vector<char>& keep,
+  const Exchange::RankBoxes& boxes, vtkMultiProcessController* c)
 {
   const int ranks = Exchange::RanksOf(c);
   std::vector<char> cut(mesh.tetVertices.size(), 0);
@@ -117,6 +118,12 @@ std::vector<char> MatchFacesAcrossRanks(
   // Record: 3 ids, side (0/1 for a tet face, -1 for a triangle), rank, 4t+f or triangle, ref.
   constexpr size_t W = 7;
   std::vector<std::vector<long long>> out(ranks);
+  // A face or triangle outside every other rank's box meets nothing there.
+  auto elsewhere = [&](Index a, Index b, Index d)
+  {
+    const double* x[3] = { mesh.PointPtr(a), mesh.PointPtr(b), mesh.PointPtr(d) };
+    return boxes.OnAnotherRank(x, 3);
+  };
   auto send = [&](const std::array<GlobalId, 3>& g, long long side, long long id, long long ref)
   {
     auto& o = out[Exchange::OwnerOf(Exchange::Combine(Exchange::Combine(g[0], g[1]), g[2]), ranks)];
@@ -126,12 +133,12 @@ std::vector<char> MatchFacesAcrossRanks(
   {
     for (int f = 0; mesh.IsTetAlive(t) && f < 4; ++f)
     {
-      if (mesh.tetNeighbors[4 * t + f] == paraadapt::InvalidIndex)
+      const Index* v = mesh.Tet(t);
+      const Index a = v[TetMesh::FaceVertex(f, 0)], b = v[TetMesh::FaceVertex(f, 1)],
+                  d = v[TetMesh::FaceVertex(f, 2)];
+      if (mesh.tetNeighbors[4 * t + f] == paraadapt::InvalidIndex && elsewhere(a, b, d))
       {
-        const Index* v = mesh.Tet(t);
-        send(GlobalFace(mesh, v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
-               v[TetMesh::FaceVertex(f, 2)]),
-          keep[t] ? 1 : 0, 4LL * t + f, 0);
+        send(GlobalFace(mesh, a, b, d), keep[t] ? 1 : 0, 4LL * t + f, 0);
       }
     }
   }
@@ -150,7 +157,8 @@ std::vector<char> MatchFacesAcrossRanks(
     const Index* v = mesh.Triangle(s);
     const bool unused = !used[v[0]] || !used[v[1]] || !used[v[2]];
     if (mesh.IsTriangleAlive(s) &&
-      (unused || (onPieceBoundary[v[0]] && onPieceBoundary[v[1]] && onPieceBoundary[v[2]])))
+      (unused || (onPieceBoundary[v[0]] && onPieceBoundary[v[1]] && onPieceBoundary[v[2]])) &&
+      elsewhere(v[0], v[1], v[2]))
     {
       send(GlobalFace(mesh, v[0], v[1], v[2]), -1, s, mesh.triRefs[s]);
     }
@@ -369,10 +377,11 @@ int vtkInterfaceExtractionFilter::RequestData(
   std::vector<int> firstPart;
   std::vector<char> several = paraadapt::PointsOfSeveralParts(mesh, part, &firstPart);
   timer.Mark("points of several parts");
-  MarkSharedAcrossRanks(mesh, firstPart, several, c);
+  const Exchange::RankBoxes boxes(mesh.coords, c);
+  MarkSharedAcrossRanks(mesh, firstPart, several, boxes, c);
   timer.Mark("points shared across ranks");
   const std::vector<char> keep = paraadapt::TetsTouchingPoints(mesh, several);
-  const std::vector<char> cut = MatchFacesAcrossRanks(mesh, keep, c);
+  const std::vector<char> cut = MatchFacesAcrossRanks(mesh, keep, boxes, c);
   timer.Mark("faces across ranks");
   this->UpdateProgress(0.5);
 

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 
 std::vector<long long> vtkParaAdaptExchange::AllToAll(
   const std::vector<std::vector<long long>>& outgoing, vtkMultiProcessController* controller)
@@ -169,6 +170,56 @@ std::vector<char> vtkParaAdaptExchange::ReceiveBlob(vtkMultiProcessController* c
     controller->Receive(blob.data() + at, std::min(Chunk, size - at), from, DataTag);
   }
   return blob;
+}
+
+vtkParaAdaptExchange::RankBoxes::RankBoxes(
+  const std::vector<double>& coords, vtkMultiProcessController* controller)
+  : Rank(RankOf(controller))
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  double mine[6] = { inf, inf, inf, -inf, -inf, -inf }; // empty: holds nothing
+  for (std::size_t i = 0; i + 3 <= coords.size(); i += 3)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      mine[k] = std::min(mine[k], coords[i + k]);
+      mine[3 + k] = std::max(mine[3 + k], coords[i + k]);
+    }
+  }
+  const int ranks = RanksOf(controller);
+  this->Boxes.assign(6 * static_cast<std::size_t>(ranks), 0.0);
+  if (ranks < 2)
+  {
+    std::copy(mine, mine + 6, this->Boxes.begin());
+    return;
+  }
+  controller->AllGather(mine, this->Boxes.data(), 6);
+}
+
+bool vtkParaAdaptExchange::RankBoxes::OnAnotherRank(const double* const* points, int count) const
+{
+  const int ranks = static_cast<int>(this->Boxes.size() / 6);
+  for (int r = 0; r < ranks; ++r)
+  {
+    if (r == this->Rank)
+    {
+      continue;
+    }
+    const double* box = this->Boxes.data() + 6 * static_cast<std::size_t>(r);
+    bool inside = true;
+    for (int i = 0; inside && i < count; ++i)
+    {
+      for (int k = 0; inside && k < 3; ++k)
+      {
+        inside = points[i][k] >= box[k] && points[i][k] <= box[3 + k];
+      }
+    }
+    if (inside)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 int vtkParaAdaptExchange::RankOf(vtkMultiProcessController* controller)

@@ -60,6 +60,26 @@ public:
     vtkMultiProcessController* controller, const std::vector<char>& blob, int to);
   static std::vector<char> ReceiveBlob(vtkMultiProcessController* controller, int from);
 
+  /**
+   * Every rank's bounding box of its points, gathered. A point, face or tet
+   * that another rank also holds has all its points in that rank's box, so
+   * one outside every other box needs no exchange: the exchanges of piece
+   * boundaries then skip the domain's own boundary, and all of a mesh
+   * gathered on one rank. Collective (the constructor).
+   */
+  class PARAADAPTFILTERSCORE_EXPORT RankBoxes
+  {
+  public:
+    /// `coords`: 3 per point.
+    RankBoxes(const std::vector<double>& coords, vtkMultiProcessController* controller);
+    /// Whether one other rank's box holds all `count` points (3 doubles each).
+    bool OnAnotherRank(const double* const* points, int count) const;
+
+  private:
+    std::vector<double> Boxes; // per rank: min x, y, z, then max x, y, z
+    int Rank = 0;
+  };
+
   /// This process's rank and the number of ranks; 0 and 1 without a controller.
   static int RankOf(vtkMultiProcessController* controller);
   static int RanksOf(vtkMultiProcessController* controller);
