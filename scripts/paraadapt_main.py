@@ -26,6 +26,22 @@ from paraview import servermanager  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
 
 
+def huge_pages_hint():
+    """A line for users whose kernel gives huge pages only on request and whose
+    glibc was not asked for them: the filters' big arrays then fault in 4 KB at a
+    time (README, "Huge pages"). None when nothing is to be gained."""
+    try:
+        with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
+            if "[madvise]" not in f.read():
+                return None
+    except OSError:
+        return None
+    if "glibc.malloc.hugetlb" in os.environ.get("GLIBC_TUNABLES", ""):
+        return None
+    return ("note: export GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (and mpiexec -x GLIBC_TUNABLES) "
+            "for 2-4x faster partitioning on this kernel (README, \"Huge pages\")")
+
+
 def print_levels(adapt):
     table = servermanager.Fetch(adapt, 0, None, 1)
     names = [table.GetColumnName(i) for i in range(table.GetNumberOfColumns())]
@@ -91,6 +107,9 @@ def main():
         pa.die("input '%s' does not exist" % args.input)
     pa.load_plugin(args.plugin, globals())
     rank, ranks = pa.rank_info()
+    hint = huge_pages_hint()
+    if rank == 0 and hint:
+        print(hint)
 
     reader = OpenDataFile(args.input)
     if reader is None:
