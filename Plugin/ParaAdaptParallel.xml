@@ -64,9 +64,9 @@
         <BooleanDomain name="bool"/>
         <Documentation>Enlarge each interface by the balls of its too-short edges and the Delaunay cavities of the midpoints of its too-long ones (paper section 3.4).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="InterfaceLayers" command="SetInterfaceLayers" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="InterfaceLayers" command="SetInterfaceLayers" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="1" max="4"/>
-        <Documentation>Layers of tets in each next interface: 1 is the paper's (the balls of the cut's vertices); each more adds the tets sharing a point with it. Gives the next level more room beside the frozen faces: on a loop of small parts, 2 layers matched the serial remesher's unit edges where 1 lost about a point, for 20-25 % more time.</Documentation>
+        <Documentation>Layers of tets in each next interface: 1 is the paper's (the balls of the cut's vertices); each more adds the tets sharing a point with it. Default 2: gives the next level more room beside the frozen faces. On 1 M-tet loops 2 layers matched the serial remesher's unit edges where 1 lost 0.5-1 point and had a worst tet half as good, for 8-20 % more time.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OutputMesh" command="SetOutputMesh" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

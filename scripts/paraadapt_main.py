@@ -78,9 +78,9 @@ def main():
                    help="fewest output tets per part from level 2 on (the paper: 100000)")
     p.add_argument("--no-cavity-correction", action="store_true",
                    help="interfaces of the vertex balls only, without the cavities of section 3.4")
-    p.add_argument("--interface-layers", type=int, default=1, choices=range(1, 5),
-                   help="layers of tets in each next interface (1: the paper's; 2 gives the next "
-                        "level more room beside the frozen faces, for more work)")
+    p.add_argument("--interface-layers", type=int, default=2, choices=range(1, 5),
+                   help="layers of tets in each next interface (1: the paper's; the default 2 "
+                        "gives the next level more room beside the frozen faces, for more work)")
     p.add_argument("--hmin", type=float, default=0.0)
     p.add_argument("--hmax", type=float, default=0.0)
     p.add_argument("--gradation", type=float, default=0.0, help="as Mmg's -hgrad (0 = none)")

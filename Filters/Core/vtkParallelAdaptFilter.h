@@ -91,9 +91,9 @@ public:
   ///@}
 
   ///@{
-  /// Layers of tets in each next interface: 1 (default) is the paper's, the
-  /// balls of the cut's vertices; each more adds the tets sharing a point
-  /// with it. More room for the next level beside the frozen faces, more
+  /// Layers of tets in each next interface: 1 is the paper's, the balls of
+  /// the cut's vertices; each more adds the tets sharing a point with it.
+  /// Default 2: more room for the next level beside the frozen faces, more
   /// tets remeshed again (LevelAdaptOptions::interfaceLayers).
   vtkSetClampMacro(InterfaceLayers, int, 1, 4);
   vtkGetMacro(InterfaceLayers, int);
@@ -161,7 +161,7 @@ private:
   double MinimumTetsPerPart = 100000.0;
   int MaximumNumberOfLevels = 8;
   bool CavityCorrection = true;
-  int InterfaceLayers = 1;
+  int InterfaceLayers = 2;
   bool OutputMesh = true;
   bool SingleFile = false;
   double Hmin = 0.0;

@@ -35,11 +35,11 @@ struct LevelAdaptOptions
   bool cavityCorrection = true; // enlarge interfaces by the cavities of §3.4
   /// Layers of tets in each next interface: 1 is the paper's (the balls of
   /// the cut's vertices, with the correction), each more adds the tets
-  /// sharing a point with it. Thin interfaces between frozen faces leave the
-  /// next level little room: a 1 M-tet loop in 16 parts of 30 000 tets had
-  /// 0.9-1.0 point fewer unit edges than the serial remesher with 1 layer,
-  /// none fewer with 2, for 20-25 % more time (Documentation/Benchmarks.md).
-  int interfaceLayers = 1;
+  /// sharing a point with it. One layer leaves the next level thin regions
+  /// between frozen faces: 1 M-tet loops had 0.5-1.0 point fewer unit edges
+  /// than the serial remesher and a worst tet half as good; with 2 they match
+  /// it, for 8-20 % more time (Documentation/Benchmarks.md).
+  int interfaceLayers = 2;
   /// New point ids start here (above every input id); see NewPointIdBase.
   GlobalId firstNewId = 0;
 };

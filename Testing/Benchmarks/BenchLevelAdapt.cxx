@@ -6,7 +6,7 @@
 //                   <input.mesh | cube:n> <serial adaptations first>
 //                   <parts> <threads> [min tets per part = 100000] [serial:
 //                   1/0] [work mode = Anisotropic] [interface method =
-//                   BFSRestartHilbert] [interface layers = 1]
+//                   BFSRestartHilbert] [interface layers = 2]
 //
 // The input is first adapted serially the given number of times (a start
 // close to the metric, like a solver's adaptation loop); then one more

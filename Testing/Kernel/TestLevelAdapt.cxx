@@ -82,11 +82,14 @@ struct LoopRun
   std::vector<TetMesh> pieces;
 };
 
-LoopRun AdaptCube(int n, double h, int parts, int threads, double minTets = 50.0)
+LoopRun AdaptCube(
+  int n, double h, int parts, int threads, double minTets = 50.0,
+  int interfaceLayers = LevelAdaptOptions().interfaceLayers)
 {
   TetMesh mesh = MakeCubeMesh(n);
   SetUniformMetric(mesh, h);
   LevelAdaptOptions options;
+  options.interfaceLayers = interfaceLayers;
   options.parts = parts;
   options.threads = threads;
   options.minTetsPerPart = minTets;
@@ -279,8 +282,10 @@ TEST(LevelAdapt, AnInterfaceLargerThanTheCoarseInputStillShrinks)
   // Nearly all of the level carried over: one part, so the loop ends.
   EXPECT_EQ(NextLevelParts(interface, 400, 1, 4, options), 1);
   EXPECT_EQ(NextLevelParts(TetMesh(), 400, 1, 4, options), 0);
-  // The loop itself: a 162-tet cube refined into 4 parts.
-  const LoopRun run = AdaptCube(3, 0.12, 4, 1);
+  // The loop itself: a 162-tet cube refined into 4 parts, with the paper's
+  // one interface layer (with two, so small a cube hands over 90 % of the
+  // level and the loop rightly ends in one part).
+  const LoopRun run = AdaptCube(3, 0.12, 4, 1, 50.0, 1);
   ASSERT_TRUE(run.result.ok) << run.result.error;
   ASSERT_GE(run.result.levels.size(), 2u);
   ASSERT_GT(run.result.levels[0].interfaceTets, run.result.levels[0].domainTets);

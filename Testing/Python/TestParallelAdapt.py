@@ -189,29 +189,29 @@ if ranks > 1:
         failures.append("with the input on one rank the levels differ: %s against %s"
                         % (finished, col["finished_tets"]))
 
-# ---- a thicker interface (InterfaceLayers 2): the same level-1 cut hands more tets on ----
+# ---- the paper's thin interface (InterfaceLayers 1): the same level-1 cut hands fewer tets on ----
 if ranks == 1:
-    thick_pvtu = os.path.join(out_dir, "thick.pvtu")
-    thick = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=thick_pvtu, Overwrite=1,
-                          ThreadsPerRank=threads, MinimumTetsPerPart=2000, InterfaceLayers=2)
-    thick.UpdatePipeline()
-    table = servermanager.Fetch(thick, 0, None, 1)
-    thick_col = {table.GetColumnName(i): [table.GetColumn(i).GetValue(r) for r in range(table.GetNumberOfRows())]
-                 for i in range(table.GetNumberOfColumns())}
-    print("two interface layers: interface per level %s (one layer: %s)"
-          % (thick_col["interface_tets"], col["interface_tets"]))
-    if not thick_col["interface_tets"] or thick_col["interface_tets"][0] <= col["interface_tets"][0]:
-        failures.append("two interface layers did not enlarge level 1's interface: %s against %s"
-                        % (thick_col["interface_tets"], col["interface_tets"]))
-    elif thick_col["interface_tets"][-1] != 0:
-        failures.append("with two interface layers the last level left an interface")
-    thick_conformity = MetricConformity(
-        Input=AnalyticMetric(Input=CleantoGrid(Input=OpenDataFile(thick_pvtu)), MetricName=metric_name,
+    thin_pvtu = os.path.join(out_dir, "thin.pvtu")
+    thin = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=thin_pvtu, Overwrite=1,
+                         ThreadsPerRank=threads, MinimumTetsPerPart=2000, InterfaceLayers=1)
+    thin.UpdatePipeline()
+    table = servermanager.Fetch(thin, 0, None, 1)
+    thin_col = {table.GetColumnName(i): [table.GetColumn(i).GetValue(r) for r in range(table.GetNumberOfRows())]
+                for i in range(table.GetNumberOfColumns())}
+    print("one interface layer: interface per level %s (the default two: %s)"
+          % (thin_col["interface_tets"], col["interface_tets"]))
+    if not thin_col["interface_tets"] or thin_col["interface_tets"][0] >= col["interface_tets"][0]:
+        failures.append("one interface layer did not shrink level 1's interface: %s against %s"
+                        % (thin_col["interface_tets"], col["interface_tets"]))
+    elif thin_col["interface_tets"][-1] != 0:
+        failures.append("with one interface layer the last level left an interface")
+    thin_conformity = MetricConformity(
+        Input=AnalyticMetric(Input=CleantoGrid(Input=OpenDataFile(thin_pvtu)), MetricName=metric_name,
                              Complexity=complexity), Metric=["POINTS", "metric"])
-    thick_conformity.PrintReport = 0
-    thick_report, thick_valid = pa.conformity_report(thick_conformity)
-    if not thick_valid:
-        failures.append("with two interface layers the .pvtu is not a valid conforming mesh")
+    thin_conformity.PrintReport = 0
+    thin_report, thin_valid = pa.conformity_report(thin_conformity)
+    if not thin_valid:
+        failures.append("with one interface layer the .pvtu is not a valid conforming mesh")
 
 # ---- existing and unwritable outputs ----
 before = open(pvtu).read() if rank == 0 else None
