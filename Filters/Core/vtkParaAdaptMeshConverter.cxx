@@ -1,4 +1,5 @@
 #include "vtkParaAdaptMeshConverter.h"
+#include "HugePages.h"
 
 #include "Metric.h"
 #include "Predicates.h"
@@ -58,6 +59,10 @@ private:
 bool ReadPoints(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error)
 {
   const vtkIdType n = input->GetNumberOfPoints();
+  if (mesh.coords.empty())
+  {
+    paraadapt::ReserveHuge(mesh.coords, 3 * static_cast<size_t>(n));
+  }
   mesh.coords.resize(3 * static_cast<size_t>(n));
   if (n == 0)
   {
@@ -163,6 +168,10 @@ bool CopyCells(const Id* offsets, const Id* connectivity, const unsigned char* t
   };
   const size_t triangles = static_cast<size_t>(cellCount) - tets;
   size_t t = mesh.tetRefs.size(), s = mesh.triRefs.size();
+  if (t == 0)
+  {
+    paraadapt::ReserveHuge(mesh.tetVertices, 4 * tets);
+  }
   mesh.tetVertices.resize(4 * (t + tets));
   mesh.tetRefs.resize(t + tets);
   mesh.triVertices.resize(3 * (s + triangles));

@@ -1,5 +1,7 @@
 #include "OrderedWorkCut.h"
 
+#include "HugePages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -36,7 +38,9 @@ struct Pending
 std::vector<OrderKey> TetOrderKeys(const TetMesh& mesh,
   const std::vector<std::uint64_t>& pointKeys, const std::vector<long long>& tetIds)
 {
-  std::vector<OrderKey> order(mesh.TetCapacity());
+  std::vector<OrderKey> order;
+  ReserveHuge(order, static_cast<std::size_t>(mesh.TetCapacity()));
+  order.resize(mesh.TetCapacity());
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {
     const Index* v = mesh.Tet(t);

@@ -1,5 +1,7 @@
 #include "TetMesh.h"
 
+#include "HugePages.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
@@ -52,6 +54,7 @@ void BucketTetFaces(const TetMesh& mesh, std::vector<Index>& offsets, std::vecto
 {
   const Index nt = mesh.TetCapacity();
   const Index np = mesh.NumberOfPoints();
+  ReserveHuge(offsets, static_cast<std::size_t>(np) + 1);
   offsets.assign(static_cast<std::size_t>(np) + 1, 0);
   for (Index t = 0; t < nt; ++t)
   {
@@ -65,6 +68,7 @@ void BucketTetFaces(const TetMesh& mesh, std::vector<Index>& offsets, std::vecto
     }
   }
   PrefixSum(offsets);
+  ReserveHuge(faces, static_cast<std::size_t>(offsets[np]));
   faces.resize(offsets[np]);
   std::vector<Index> cursor(offsets.begin(), offsets.end() - 1);
   for (Index t = 0; t < nt; ++t)
@@ -248,6 +252,7 @@ void TetMesh::RemoveTriangle(Index s)
 
 Index TetMesh::BuildAdjacency()
 {
+  ReserveHuge(tetNeighbors, tetVertices.size());
   tetNeighbors.assign(tetVertices.size(), InvalidIndex);
   std::vector<Index> offsets, faces;
   BucketTetFaces(*this, offsets, faces);
