@@ -230,10 +230,7 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
   // Faces and triangles outside every other rank's box meet nothing there.
   const vtkParaAdaptExchange::RankBoxes boxes(mesh.coords, controller);
   const auto elsewhere = [&](Index a, Index b, Index c)
-  {
-    const double* x[3] = { mesh.PointPtr(a), mesh.PointPtr(b), mesh.PointPtr(c) };
-    return boxes.OnAnotherRank(x, 3);
-  };
+  { return boxes.OnAnotherRank(mesh.PointPtr(a), mesh.PointPtr(b), mesh.PointPtr(c)); };
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {
     if (!mesh.IsTetAlive(t))

@@ -55,8 +55,7 @@ void MarkSharedAcrossRanks(const TetMesh& mesh, const std::vector<int>& firstPar
   std::vector<std::vector<long long>> out(ranks);
   for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
   {
-    const double* x = mesh.PointPtr(p);
-    if (boundary[p] && firstPart[p] >= 0 && boxes.OnAnotherRank(&x, 1))
+    if (boundary[p] && firstPart[p] >= 0 && boxes.OnAnotherRank(mesh.PointPtr(p)))
     {
       const GlobalId g = mesh.pointGlobalIds[p];
       auto& o = out[Exchange::OwnerOf(g, ranks)];
@@ -120,10 +119,7 @@ std::vector<char> MatchFacesAcrossRanks(TetMesh& mesh, const std::vector<char>& 
   std::vector<std::vector<long long>> out(ranks);
   // A face or triangle outside every other rank's box meets nothing there.
   auto elsewhere = [&](Index a, Index b, Index d)
-  {
-    const double* x[3] = { mesh.PointPtr(a), mesh.PointPtr(b), mesh.PointPtr(d) };
-    return boxes.OnAnotherRank(x, 3);
-  };
+  { return boxes.OnAnotherRank(mesh.PointPtr(a), mesh.PointPtr(b), mesh.PointPtr(d)); };
   auto send = [&](const std::array<GlobalId, 3>& g, long long side, long long id, long long ref)
   {
     auto& o = out[Exchange::OwnerOf(Exchange::Combine(Exchange::Combine(g[0], g[1]), g[2]), ranks)];
@@ -133,10 +129,14 @@ std::vector<char> MatchFacesAcrossRanks(TetMesh& mesh, const std::vector<char>& 
   {
     for (int f = 0; mesh.IsTetAlive(t) && f < 4; ++f)
     {
+      if (mesh.tetNeighbors[4 * t + f] != paraadapt::InvalidIndex)
+      {
+        continue;
+      }
       const Index* v = mesh.Tet(t);
       const Index a = v[TetMesh::FaceVertex(f, 0)], b = v[TetMesh::FaceVertex(f, 1)],
                   d = v[TetMesh::FaceVertex(f, 2)];
-      if (mesh.tetNeighbors[4 * t + f] == paraadapt::InvalidIndex && elsewhere(a, b, d))
+      if (elsewhere(a, b, d))
       {
         send(GlobalFace(mesh, a, b, d), keep[t] ? 1 : 0, 4LL * t + f, 0);
       }

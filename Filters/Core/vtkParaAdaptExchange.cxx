@@ -196,7 +196,19 @@ vtkParaAdaptExchange::RankBoxes::RankBoxes(
   controller->AllGather(mine, this->Boxes.data(), 6);
 }
 
-bool vtkParaAdaptExchange::RankBoxes::OnAnotherRank(const double* const* points, int count) const
+bool vtkParaAdaptExchange::RankBoxes::OnAnotherRank(const double* x) const
+{
+  return this->OneBoxHolds(&x, 1);
+}
+
+bool vtkParaAdaptExchange::RankBoxes::OnAnotherRank(
+  const double* a, const double* b, const double* c) const
+{
+  const double* points[3] = { a, b, c };
+  return this->OneBoxHolds(points, 3);
+}
+
+bool vtkParaAdaptExchange::RankBoxes::OneBoxHolds(const double* const* points, int count) const
 {
   const int ranks = static_cast<int>(this->Boxes.size() / 6);
   for (int r = 0; r < ranks; ++r)

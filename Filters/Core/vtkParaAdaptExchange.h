@@ -72,10 +72,13 @@ public:
   public:
     /// `coords`: 3 per point.
     RankBoxes(const std::vector<double>& coords, vtkMultiProcessController* controller);
-    /// Whether one other rank's box holds all `count` points (3 doubles each).
-    bool OnAnotherRank(const double* const* points, int count) const;
+    /// Whether another rank's box holds the point x (3 doubles).
+    bool OnAnotherRank(const double* x) const;
+    /// Whether one other rank's box holds all three points of a face.
+    bool OnAnotherRank(const double* a, const double* b, const double* c) const;
 
   private:
+    bool OneBoxHolds(const double* const* points, int count) const;
     std::vector<double> Boxes; // per rank: min x, y, z, then max x, y, z
     int Rank = 0;
   };
