@@ -108,34 +108,12 @@ void AddLayer(const TetMesh& part, std::vector<char>& keep)
   for (Index t = 0; t < part.TetCapacity(); ++t)
     keep[t] |= touching[t];
 }
-} // namespace
 
-std::vector<char> NextInterfaceTets(
-  const TetMesh& part, const RemeshOptions& options, bool cavityCorrection, int layers)
+/// §3.4: the next level's operations simulated on the edges of the kept
+/// tets; adds the balls of both ends of a short edge, the Delaunay cavity of
+/// a long edge's midpoint (its end balls when the cavity cannot be built).
+void AddCavityCorrection(const TetMesh& part, const RemeshOptions& options, std::vector<char>& keep)
 {
-  std::vector<char> onCut(part.NumberOfPoints(), 0);
-  bool anyCut = false;
-  for (Index s = 0; s < part.TriangleCapacity(); ++s)
-  {
-    if (part.IsTriangleAlive(s) && part.triRefs[s] == CutFaceRef)
-    {
-      const Index* v = part.Triangle(s);
-      onCut[v[0]] = onCut[v[1]] = onCut[v[2]] = 1;
-      anyCut = true;
-    }
-  }
-  std::vector<char> keep =
-    anyCut ? TetsTouchingPoints(part, onCut) : std::vector<char>(part.TetCapacity(), 0);
-  if (!anyCut)
-    return keep;
-  if (!cavityCorrection)
-  {
-    for (int layer = 1; layer < layers; ++layer)
-      AddLayer(part, keep);
-    return keep;
-  }
-
-  // §3.4: simulate the next level's operations on the interface's edges.
   std::vector<char> grownBall(part.NumberOfPoints(), 0);
   std::vector<Index> cavityTets;
   std::unordered_set<std::uint64_t> seen;
@@ -175,6 +153,28 @@ std::vector<char> NextInterfaceTets(
     keep[t] |= balls[t];
   for (const Index t : cavityTets)
     keep[t] = 1;
+}
+} // namespace
+
+std::vector<char> NextInterfaceTets(
+  const TetMesh& part, const RemeshOptions& options, bool cavityCorrection, int layers)
+{
+  std::vector<char> onCut(part.NumberOfPoints(), 0);
+  bool anyCut = false;
+  for (Index s = 0; s < part.TriangleCapacity(); ++s)
+  {
+    if (part.IsTriangleAlive(s) && part.triRefs[s] == CutFaceRef)
+    {
+      const Index* v = part.Triangle(s);
+      onCut[v[0]] = onCut[v[1]] = onCut[v[2]] = 1;
+      anyCut = true;
+    }
+  }
+  if (!anyCut)
+    return std::vector<char>(part.TetCapacity(), 0);
+  std::vector<char> keep = TetsTouchingPoints(part, onCut);
+  if (cavityCorrection)
+    AddCavityCorrection(part, options, keep);
   for (int layer = 1; layer < layers; ++layer)
     AddLayer(part, keep);
   return keep;
