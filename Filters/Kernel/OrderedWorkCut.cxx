@@ -155,22 +155,14 @@ std::vector<std::int64_t> QuantizeWork(
     const double room = std::log2(std::ldexp(1.0, 61) / static_cast<double>(globalCount));
     exponent = static_cast<int>(std::floor(room - std::log2(globalMax)));
   }
-  std::vector<std::int64_t> q(work.size());
-  if (std::abs(exponent) <= 1000)
-  {
-    // 2^e is a normal double: one exact multiply (two ldexp calls per tet
-    // cost more than the cut on 2.5 M tets), the same values as below.
-    const double scale = std::ldexp(1.0, exponent);
-    for (size_t i = 0; i < work.size(); ++i)
-      q[i] = 1 + static_cast<std::int64_t>(std::llround(std::max(0.0, work[i]) * scale));
-    return q;
-  }
+  // The halves as factors: two exact multiplies a tet, not two ldexp calls,
+  // which cost more than the cut on 2.5 M tets.
   const int first = exponent / 2, second = exponent - first;
+  const double scaleFirst = std::ldexp(1.0, first), scaleSecond = std::ldexp(1.0, second);
+  std::vector<std::int64_t> q(work.size());
   for (size_t i = 0; i < work.size(); ++i)
-  {
-    const double w = std::ldexp(std::ldexp(std::max(0.0, work[i]), first), second);
-    q[i] = 1 + static_cast<std::int64_t>(std::llround(w));
-  }
+    q[i] = 1 + static_cast<std::int64_t>(
+                 std::llround(std::max(0.0, work[i]) * scaleFirst * scaleSecond));
   return q;
 }
 } // namespace paraadapt
