@@ -39,7 +39,7 @@ def huge_pages_hint():
     if "glibc.malloc.hugetlb" in os.environ.get("GLIBC_TUNABLES", ""):
         return None
     return ("note: export GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (and mpiexec -x GLIBC_TUNABLES) "
-            "for 2-4x faster partitioning on this kernel (README, \"Huge pages\")")
+            "for about 2x faster partitioning on this kernel (README, \"Huge pages\")")
 
 
 def print_levels(adapt):
