@@ -59,6 +59,7 @@ struct PartSeeds
   std::vector<Index> tet;
   std::vector<Index> count;
   std::vector<double> work;
+  bool countTets = false; // every tet's work is 1: the partitioner passed no work array on
 };
 
 /**

@@ -70,10 +70,13 @@ private:
 /// Checks the input; returns the total work (negative on error) and, in
 /// `sorted`, whether the live tets are in TetsByMinVertex order already (as
 /// HilbertRenumber and ExtractTets leave them): the walks then run over the
-/// tet slots, and the order list (a counting sort) is not built. One pass
-/// over the tets, which skips the hole test when there are no holes.
+/// tet slots, and the order list (a counting sort) is not built; in `ones`,
+/// whether every live tet's work is exactly 1 (the filter's default when
+/// there is no work array), so that the cut, the correction and the
+/// balancing count tets instead of reading the array. One pass over the
+/// tets, which skips the hole test when there are no holes.
 double CheckInput(const TetMesh& mesh, const std::vector<double>& work, int numberOfParts,
-  std::string& error, bool& sorted)
+  std::string& error, bool& sorted, bool& ones)
 {
   std::ostringstream out;
   const Index nt = mesh.TetCapacity();
@@ -91,6 +94,7 @@ double CheckInput(const TetMesh& mesh, const std::vector<double>& work, int numb
     const bool holes = mesh.NumberOfTets() < nt;
     bool allFine = true;
     sorted = true;
+    ones = true;
     Index last = 0; // smallest vertex of the previous live tet
     for (Index t = 0; t < nt; ++t)
     {
@@ -102,6 +106,7 @@ double CheckInput(const TetMesh& mesh, const std::vector<double>& work, int numb
       last = m;
       const double w = work[t];
       allFine &= w >= 0 && w <= std::numeric_limits<double>::max(); // false for NaN
+      ones &= w == 1.0;
       total += w;
     }
     for (Index t = 0; !allFine && bad == InvalidIndex && t < nt; ++t)
@@ -252,15 +257,18 @@ bool Cut(const TetMesh& mesh, const std::vector<double>& work, int numberOfParts
   std::vector<int> part; // keep the caller's memory: fresh pages are slow to touch
   part.swap(result.part);
   result = PartitionResult();
-  bool sorted = false;
-  const double total = CheckInput(mesh, work, numberOfParts, result.error, sorted);
+  bool sorted = false, ones = false;
+  const double total = CheckInput(mesh, work, numberOfParts, result.error, sorted, ones);
   if (!result.error.empty())
     return false;
   const Index nt = mesh.TetCapacity();
   const Index live = mesh.NumberOfTets();
   result.unitWork = total == 0.0;
-  const WorkOf w{ result.unitWork ? nullptr : work.data() };
-  CutState state(result.unitWork ? double(live) : total, numberOfParts, live);
+  // Work of exactly 1 everywhere is the same cut as counting tets (the sums
+  // are the same integers), without the loads from the array.
+  const bool countTets = result.unitWork || ones;
+  const WorkOf w{ countTets ? nullptr : work.data() };
+  CutState state(countTets ? double(live) : total, numberOfParts, live);
   std::vector<Index> order;
   if (!sorted)
     order = TetsByMinVertex(mesh);
@@ -304,6 +312,7 @@ bool Cut(const TetMesh& mesh, const std::vector<double>& work, int numberOfParts
   result.partWork = state.partWork;
   seeds = std::move(state.seeds);
   seeds.work = state.partWork;
+  seeds.countTets = countTets;
   return true;
 }
 } // namespace
@@ -352,14 +361,15 @@ bool PartitionTets(const TetMesh& mesh, const std::vector<double>& work, int num
   PartSeeds seeds;
   if (!Cut(mesh, work, numberOfParts, method, result, seeds))
     return false;
-  const double* w = result.unitWork ? nullptr : work.data();
+  const double* w = seeds.countTets ? nullptr : work.data();
   CorrectComponents(mesh, w, numberOfParts, result.part, result.componentsBefore,
     result.componentsAfter, &seeds, &result.partWork);
   result.correctedWork = result.partWork;
   BalanceParts(mesh, w, numberOfParts, result.part, result.partWork, DefaultBalanceTolerance,
     &result.balance);
-  if (result.balance.movedTets > 0)
-    result.partWork = SumPerPart(result.part, WorkOf{ w }, numberOfParts); // exact sums again
+  // Exact sums again after moves of fractional work; counted tets are exact.
+  if (result.balance.movedTets > 0 && w != nullptr)
+    result.partWork = SumPerPart(result.part, WorkOf{ w }, numberOfParts);
   return true;
 }
 

@@ -287,6 +287,35 @@ TEST(Partition, ZeroWorkFallsBackToUnitWork)
   EXPECT_LE(Imbalance(r.partWork), 1.02);
 }
 
+// Work of exactly 1 is cut by counting tets, without reading the array; work
+// of 2 everywhere takes the array's path, whose sums are the same numbers
+// doubled (exactly: a power of 2), so both must give the same parts.
+TEST(Partition, WorkOfOnesCutsAsTheArrayPathDoes)
+{
+  const TetMesh mesh = PreparedCube(12);
+  const std::vector<double> ones(mesh.TetCapacity(), 1.0), twos(mesh.TetCapacity(), 2.0),
+    zeros(mesh.TetCapacity(), 0.0);
+  bool balanced = false; // the balancing's moves are compared too
+  for (const PartitionMethod method : AllMethods)
+  {
+    SCOPED_TRACE(PartitionMethodName(method));
+    PartitionResult byOnes, byTwos, byZeros;
+    ASSERT_TRUE(PartitionTets(mesh, ones, 16, method, byOnes)) << byOnes.error;
+    ASSERT_TRUE(PartitionTets(mesh, twos, 16, method, byTwos)) << byTwos.error;
+    ASSERT_TRUE(PartitionTets(mesh, zeros, 16, method, byZeros)) << byZeros.error;
+    EXPECT_FALSE(byOnes.unitWork);
+    EXPECT_EQ(byOnes.part, byTwos.part);
+    EXPECT_EQ(byOnes.part, byZeros.part);
+    ASSERT_EQ(byOnes.partWork.size(), byTwos.partWork.size());
+    for (std::size_t p = 0; p < byOnes.partWork.size(); ++p)
+      EXPECT_EQ(2.0 * byOnes.partWork[p], byTwos.partWork[p]) << "part " << p;
+    EXPECT_EQ(byOnes.balance.movedTets, byTwos.balance.movedTets);
+    balanced = balanced || byOnes.balance.movedTets > 0;
+    ExpectValidResult(mesh, ones, 16, byOnes);
+  }
+  EXPECT_TRUE(balanced);
+}
+
 TEST(Partition, EveryPartGetsATetEvenWithOneHeavyTet)
 {
   const TetMesh mesh = PreparedCube(2); // 48 tets
