@@ -77,6 +77,13 @@ def faces(proxy):
     return sum(a.GetValue(i) for i in range(a.GetNumberOfTuples())) // 2
 
 
+def counted_tets(proxy):
+    """Tets of a MeshPartition output run without a work array: its part_work
+    sums one per tet (the cell count would include the surface triangles)."""
+    a = servermanager.Fetch(proxy, 0).GetFieldData().GetArray("part_work")
+    return int(round(sum(a.GetValue(i) for i in range(a.GetNumberOfTuples()))))
+
+
 def partition(source, method):
     return lambda: MeshPartition(Input=source, Method=method, NumberOfParts=parts, Work=["CELLS", "None"])
 
@@ -84,7 +91,6 @@ def partition(source, method):
 t1, level1 = timed(partition(mesh, "Hilbert"))
 ts, split = timed(lambda: InterfaceExtraction(Input=level1, Partition=["CELLS", "partition"]))
 interface = OutputPort(split, 0)
-interface_tets = split.GetDataInformation(0).GetNumberOfCells()
 t2, level2 = timed(partition(interface, "BFSRestart"))
 tb, bfs1 = timed(partition(mesh, "BFSRestart"))
 
@@ -93,5 +99,5 @@ print("| step | tets | time (s) | interface faces |")
 print("|---|---|---|---|")
 print("| level 1, Hilbert | %d | %.3f | %d |" % (tets, t1, faces(level1)))
 print("| InterfaceExtraction | %d | %.3f | |" % (tets, ts))
-print("| level 2, BFSRestart | %d | %.3f | %d |" % (interface_tets, t2, faces(level2)))
+print("| level 2, BFSRestart | %d | %.3f | %d |" % (counted_tets(level2), t2, faces(level2)))
 print("| level 1, BFSRestart (per rank) | %d | %.3f | %d |" % (tets, tb, faces(bfs1)))
