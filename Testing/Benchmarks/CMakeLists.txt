@@ -1,4 +1,5 @@
-# Google Benchmark programs: run by hand (see Documentation/Benchmarks.md), not in ctest.
+# Google Benchmark programs and table drivers: measured by hand (see
+# Documentation/Benchmarks.md); ctest only runs the drivers at tiny sizes (below).
 file(GLOB benchmark_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Bench*.cxx")
 # Drivers with their own main(), printing tables instead of Google Benchmark output.
 set(plain_drivers BenchExtractParts BenchLevelAdapt BenchPartition BenchRemesh BenchRemeshVsMmg)
@@ -22,3 +23,24 @@ if(TARGET BenchPartition AND PARAADAPT_METIS_INCLUDE_DIR AND PARAADAPT_METIS_LIB
   target_link_libraries(BenchPartition PRIVATE "${PARAADAPT_METIS_LIBRARY}")
   target_compile_definitions(BenchPartition PRIVATE PARAADAPT_HAVE_METIS=1)
 endif()
+
+# Smoke runs of the table drivers at tiny sizes (label "bench"): each must
+# exit 0 and print its last line (and valid meshes), so that the commands of
+# Documentation/Benchmarks.md keep working. No time is checked.
+set(bench_smoke "${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh")
+set(bench_mesh "${PROJECT_SOURCE_DIR}/Data/cube-linear-00.mesh")
+function(paraadapt_add_bench_smoke name regex)
+  add_test(NAME Bench.${name} COMMAND ${bench_smoke} "${regex}" ${ARGN})
+  set_tests_properties(Bench.${name} PROPERTIES LABELS "bench" TIMEOUT 120)
+endfunction()
+paraadapt_add_bench_smoke(Partition "^Piece steps: cube n = 10 " $<TARGET_FILE:BenchPartition>
+  --n=10 --parts=8 --runs=1 --metis-runs=1 --aniso-n=8 --aniso-parts=4 --shrink-n=10
+  --shrink-parts=8 --steps-n=10)
+paraadapt_add_bench_smoke(Remesh
+  "^validity: 0 non-positive tets, 0 faces of more than two tets, 0 uncovered boundary faces, 0 overlapping face pairs, 0 orphan surface triangles$"
+  $<TARGET_FILE:BenchRemesh> cube-linear ${bench_mesh} 1)
+paraadapt_add_bench_smoke(RemeshVsMmg "^ParaAdapt +1 .* valid$" $<TARGET_FILE:BenchRemeshVsMmg>
+  cube-linear 0 ${bench_mesh} 1 "${CMAKE_CURRENT_BINARY_DIR}/remesh-vs-mmg-smoke")
+paraadapt_add_bench_smoke(LevelAdapt "^levels +[0-9]+ .* valid$" $<TARGET_FILE:BenchLevelAdapt>
+  polar-2 2000 ${bench_mesh} 1 4 1 1000 1)
+paraadapt_add_bench_smoke(ExtractParts "^\\| 1024 \\| .* \\| yes \\|$" $<TARGET_FILE:BenchExtractParts> 12 1)

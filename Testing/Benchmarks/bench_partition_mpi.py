@@ -10,7 +10,8 @@ InterfaceExtraction, MeshPartition BFSRestart on the interface (level 2), and
 BFSRestart on the level-1 mesh itself (the per-rank BFS approximation, whose
 interface faces are compared between rank counts). Global ids are made once,
 before the timed steps. Prints the median of
-`runs` runs of each step, timed on rank 0 around UpdatePipeline.
+`runs` runs of each step, timed on rank 0 around UpdatePipeline. The
+partitioned copy of the cube is written under TMPDIR (default /tmp).
 """
 import os
 import statistics

@@ -130,3 +130,14 @@ if(PARAADAPT_TASKSET)
       TIMEOUT 300 FAIL_REGULAR_EXPRESSION "CPU affinity")
   endif()
 endif()
+# The partition benchmark script on 2 ranks at a tiny size, so that its
+# documented command keeps working (Testing/Benchmarks/smoke.sh; no time is
+# checked). Its scratch .pvtu goes under TMPDIR, here the test tree's.
+add_test(NAME Bench.PartitionMpi.2ranks
+  COMMAND "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/smoke.sh"
+    "^\\| level 2, BFSRestart \\| [1-9][0-9]* \\| [0-9.]+ \\| [1-9][0-9]* \\|$"
+    ${MPIEXEC_EXECUTABLE} ${mpi_extra} ${MPIEXEC_NUMPROC_FLAG} 2 ${PARAADAPT_PVBATCH}
+    "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/bench_partition_mpi.py" ${plugin} 12 8 1)
+file(MAKE_DIRECTORY "${out}/BenchPartitionMpi")
+set_tests_properties(Bench.PartitionMpi.2ranks PROPERTIES LABELS "bench;pvbatch" TIMEOUT 300
+  ENVIRONMENT "TMPDIR=${out}/BenchPartitionMpi")
