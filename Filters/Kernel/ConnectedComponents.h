@@ -59,7 +59,7 @@ struct PartSeeds
   std::vector<Index> tet;
   std::vector<Index> count;
   std::vector<double> work;
-  bool countTets = false; // every tet's work is 1: the partitioner passed no work array on
+  bool countTets = false; // every tet counts 1 (work all 0, or all exactly 1): work is not read
 };
 
 /**
