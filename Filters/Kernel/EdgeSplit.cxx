@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <ostream>
 
 namespace paraadapt
@@ -17,8 +18,9 @@ namespace
 const int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
 
 /// The point of ab at half its metric length when the size varies linearly
-/// along the edge: at s = sqrt(lb) / (sqrt(la) + sqrt(lb)) from a.
-Point3 MetricMidpoint(const RemeshState& state, Index a, Index b)
+/// along the edge: at s = sqrt(lb) / (sqrt(la) + sqrt(lb)) from a, moved by
+/// `offset` (a fraction of the edge, towards the end of larger id if > 0).
+Point3 MetricMidpoint(const RemeshState& state, Index a, Index b, double offset = 0.0)
 {
   if (a > b) // the same point, to the last bit, whichever way the edge is met
     std::swap(a, b);
@@ -30,7 +32,7 @@ Point3 MetricMidpoint(const RemeshState& state, Index a, Index b)
   double s = 0.5;
   if (la > 0 && lb > 0)
     s = std::sqrt(lb) / (std::sqrt(la) + std::sqrt(lb));
-  s = std::min(0.75, std::max(0.25, s));
+  s = std::min(0.75, std::max(0.25, s)) + offset;
   Point3 p;
   for (int k = 0; k < 3; ++k)
     // Equal coordinates stay exactly equal: a point of an axis-aligned face
@@ -39,44 +41,58 @@ Point3 MetricMidpoint(const RemeshState& state, Index a, Index b)
   return p;
 }
 
-/// Whether a vertex around the edge (the shell's ring, the points nearest
-/// to its midpoint) lies closer to p than the least insertion distance in
-/// the metric at p: the point would make a short edge.
-bool TooClose(RemeshState& state, Index a, Index b, Index t, const Point3& p, const SymTensor& m)
+/// The shell of an edge to split, as TooClose reads it: its ring is in
+/// state.RingA (its tets in state.TetsA), and whether the edge is on a
+/// ridge or a surface.
+struct SplitShell
 {
-  const TetMesh& mesh = state.Mesh;
+  bool ridge = false, surface = false;
+};
+
+/// Reads the shell of ab into state.TetsA and state.RingA; false if it has
+/// more than 64 tets (the split is then refused as too close).
+bool ReadSplitShell(RemeshState& state, Index a, Index b, Index t, SplitShell& shell)
+{
   bool closed = false;
   if (!state.Shell(a, b, t, state.TetsA, state.RingA, closed))
   {
     if (state.Options.verbosity >= 3 && state.Options.log)
       *state.Options.log << "split refused: shell over 64 tets\n";
-    return true;
+    return false;
   }
-  // On a ridge (a surface), a vertex off it is held to a smaller distance:
-  // such a vertex hugging the feature would otherwise keep the feature's edge
-  // long for good, and the flat tets between them would stay.
-  const bool ridge = state.Features.IsRidgeEdge(a, b);
-  const bool surface = ridge ||
-    (state.Features.Kind(a) != PointKind::Interior && state.Features.Kind(b) != PointKind::Interior &&
+  shell.ridge = state.Features.IsRidgeEdge(a, b);
+  shell.surface = shell.ridge ||
+    (state.Features.Kind(a) != PointKind::Interior &&
+      state.Features.Kind(b) != PointKind::Interior &&
       state.EdgeOnTriangle(a, b, state.TetsA, nullptr));
+  return true;
+}
+
+/// How far p is from the vertices around the edge (the shell's ring, the
+/// points nearest to its midpoint), beyond the least insertion distance, in
+/// the metric at p: negative if one is closer (the point would make a short
+/// edge). The smallest margin over the ring.
+double RingMargin(
+  const RemeshState& state, const SplitShell& shell, const Point3& p, const SymTensor& m)
+{
+  const TetMesh& mesh = state.Mesh;
+  double margin = std::numeric_limits<double>::infinity();
   for (const Index c : state.RingA)
   {
     const double* x = mesh.PointPtr(c);
     const double d[3] = { x[0] - p[0], x[1] - p[1], x[2] - p[2] };
+    // On a ridge (a surface), a vertex off it is held to a smaller distance:
+    // such a vertex hugging the feature would otherwise keep the feature's
+    // edge long for good, and the flat tets between them would stay.
     const PointKind kc = state.Features.Kind(c);
-    const bool offFeature = ridge
+    const bool offFeature = shell.ridge
       ? kc != PointKind::Ridge && kc != PointKind::Corner && kc != PointKind::Frozen
-      : surface && kc == PointKind::Interior;
+      : shell.surface && kc == PointKind::Interior;
     const double least =
       offFeature ? state.Options.featureInsertionDistance : state.Options.insertionDistance;
-    if (LengthAt(m, d) < least)
-    {
-      if (state.Options.verbosity >= 3 && state.Options.log)
-        *state.Options.log << "split refused: too close\n";
-      return true;
-    }
+    margin = std::min(margin, LengthAt(m, d) - least);
   }
-  return false;
+  return margin;
 }
 
 /// Whether the ball that P would get is no worse than the cavity it
@@ -231,11 +247,38 @@ const std::vector<Index>& CavityPoints(RemeshState& state)
 bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
 {
   TetMesh& mesh = state.Mesh;
-  const Point3 p = MetricMidpoint(state, a, b);
+  Point3 p = MetricMidpoint(state, a, b);
   Index hint = state.BackgroundHint[std::min(a, b)];
-  const SymTensor m = state.Background.Evaluate(p.data(), hint);
+  SymTensor m = state.Background.Evaluate(p.data(), hint);
   Index q = InvalidIndex;
-  tooClose = TooClose(state, a, b, t, p, m);
+  SplitShell shell;
+  const bool shellRead = ReadSplitShell(state, a, b, t, shell);
+  const double margin = shellRead ? RingMargin(state, shell, p, m) : -1.0;
+  tooClose = margin < 0;
+  // A vertex of the shell near the midpoint (an anisotropic shell is often
+  // flat around its edge) refuses the split, and a long edge then stays; a
+  // point a little to either side may be far enough from it. Only on edges
+  // long enough that both parts keep the collapse length: a shorter part
+  // would be collapsed in the same pass, and the edge split again in the next.
+  const double offset = state.Options.splitOffset;
+  const double length = tooClose && shellRead && offset > 0 ? state.Length(a, b) : 0.0;
+  if (length * (0.5 - offset) >= state.Options.collapseLength)
+    for (const double side : { -offset, offset })
+    {
+      const Point3 moved = MetricMidpoint(state, a, b, side);
+      Index movedHint = hint;
+      const SymTensor movedMetric = state.Background.Evaluate(moved.data(), movedHint);
+      if (RingMargin(state, shell, moved, movedMetric) >= 0)
+      {
+        p = moved;
+        m = movedMetric;
+        hint = movedHint;
+        tooClose = false;
+        break;
+      }
+    }
+  if (tooClose && shellRead && state.Options.verbosity >= 3 && state.Options.log)
+    *state.Options.log << "split refused: too close\n";
   if (tooClose)
     return false;
   CavityState result = state.Options.delaunayInsertion

@@ -85,6 +85,12 @@ struct RemeshOptions
   /// re-adaptation took about twice as long (Documentation/Benchmarks.md).
   double smoothQualityGain = 0.001;
   double smoothLengthGain = 0.0015;
+  /// A split whose metric midpoint is closer than insertionDistance to a
+  /// vertex of the edge's shell tries the points this fraction of the edge
+  /// to either side (0 = no), on edges long enough that both parts keep
+  /// collapseLength: polar-1 93.8 against 93.5 % unit edges on average over
+  /// remesh_spread.sh's settings (Documentation/Benchmarks.md).
+  double splitOffset = 0.05;
 };
 
 /// Operation counts of one pass.

@@ -100,6 +100,8 @@ int main(int argc, char** argv)
         options.smoothQualityGain = value;
       else if (name == "smoothLengthGain")
         options.smoothLengthGain = value;
+      else if (name == "splitOffset")
+        options.splitOffset = value;
       else if (name == "maxCavityTets")
         options.maxCavityTets = static_cast<int>(value);
       else

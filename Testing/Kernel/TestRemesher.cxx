@@ -288,3 +288,47 @@ TEST(Remesher, ReadaptingSettlesTheSmoothing)
   EXPECT_LT(moved[1], 0.25) << "with the margin";
   EXPECT_LT(moved[1], 0.6 * moved[0]) << "without " << moved[0] << ", with " << moved[1];
 }
+
+// The shell of a long edge ab (length 2, unit metric) whose ring has one
+// vertex 0.59 from the midpoint, closer than insertionDistance (0.6), but
+// 0.61 from the point a tenth of the edge towards b: with splitOffset the
+// edge is split there, without it the split is refused as too close.
+TEST(Remesher, LongEdgeBesideARingVertexIsSplitOffCentre)
+{
+  for (const double offset : { 0.0, 0.05 })
+  {
+    SCOPED_TRACE("splitOffset " + std::to_string(offset));
+    TetMesh mesh;
+    const Index a = mesh.AddPoint({ 0.0, 0.0, 0.0 });
+    const Index b = mesh.AddPoint({ 2.0, 0.0, 0.0 });
+    const Index ring[4] = { mesh.AddPoint({ 0.9, 0.58, 0.0 }), mesh.AddPoint({ 1.0, 0.0, 0.95 }),
+      mesh.AddPoint({ 1.0, -0.95, 0.0 }), mesh.AddPoint({ 1.0, 0.0, -0.95 }) };
+    for (int k = 0; k < 4; ++k)
+    {
+      Index c = ring[k], d = ring[(k + 1) % 4];
+      if (TetVolume(mesh.PointPtr(a), mesh.PointPtr(b), mesh.PointPtr(c), mesh.PointPtr(d)) < 0)
+        std::swap(c, d);
+      mesh.AddTet(a, b, c, d);
+    }
+    SetUniformMetric(mesh, 1.0);
+    RemeshOptions options;
+    options.splitOffset = offset;
+    options.passes = 1;
+    options.splitSweeps = 1;
+    options.collapse = options.swap = options.smooth = false;
+    options.renumber = false;
+    const RemeshResult result = Remesh(mesh, options);
+    ASSERT_TRUE(result.ok) << result.error;
+    EXPECT_TRUE(Report(mesh).IsValid());
+    ASSERT_EQ(result.passes.size(), 1u);
+    EXPECT_EQ(result.passes[0].splits, offset > 0 ? 1 : 0);
+    ASSERT_EQ(mesh.NumberOfPoints(), offset > 0 ? 7 : 6);
+    if (offset > 0)
+    {
+      const double* p = mesh.PointPtr(6); // on ab, a tenth of it past the middle
+      EXPECT_DOUBLE_EQ(p[0], 1.1);
+      EXPECT_EQ(p[1], 0.0);
+      EXPECT_EQ(p[2], 0.0);
+    }
+  }
+}
