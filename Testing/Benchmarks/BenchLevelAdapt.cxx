@@ -19,6 +19,7 @@
 #include "LevelAdapt.h"
 #include "MeditIO.h"
 #include "MeshFixtures.h"
+#include "RemeshOverrides.h"
 #include "Remesher.h"
 
 #include <algorithm>
@@ -98,6 +99,12 @@ int main(int argc, char** argv)
   {
     options.remesh.verbosity = std::atoi(verbose); // the remesher's lines per pass
     options.remesh.log = &std::cout;
+  }
+  std::string unknown; // PARAADAPT_REMESH: the remesher's options, for the serial run too
+  if (!paraadapt_bench::ApplyRemeshOverrides(options.remesh, unknown))
+  {
+    std::cerr << "unknown option " << unknown << "\n";
+    return 2;
   }
   if (argc > 9 && !ParseWorkMode(argv[9], options.workMode))
   {

@@ -7,6 +7,7 @@
 #include "AnalyticMetric.h"
 #include "ConformityReport.h"
 #include "MeditIO.h"
+#include "RemeshOverrides.h"
 #include "Remesher.h"
 
 #include <cstdio>
@@ -55,62 +56,11 @@ int main(int argc, char** argv)
   options.verbosity = std::getenv("PARAADAPT_VERBOSE") ? std::atoi(std::getenv("PARAADAPT_VERBOSE")) : 0;
   options.log = &std::cout;
   // Option overrides for experiments: PARAADAPT_REMESH="name=value,...".
-  if (const char* overrides = std::getenv("PARAADAPT_REMESH"))
+  std::string unknown;
+  if (!paraadapt_bench::ApplyRemeshOverrides(options, unknown))
   {
-    std::string list = overrides;
-    std::size_t start = 0;
-    while (start < list.size())
-    {
-      const std::size_t end = std::min(list.find(',', start), list.size());
-      const std::string item = list.substr(start, end - start);
-      const std::size_t eq = item.find('=');
-      const std::string name = item.substr(0, eq);
-      const double value = eq == std::string::npos ? 1.0 : std::atof(item.c_str() + eq + 1);
-      if (name == "insertionDistance")
-        options.insertionDistance = value;
-      else if (name == "featureInsertionDistance")
-        options.featureInsertionDistance = value;
-      else if (name == "insertionQuality")
-        options.insertionQuality = value;
-      else if (name == "delaunay")
-        options.delaunayInsertion = value != 0;
-      else if (name == "passes")
-        options.passes = static_cast<int>(value);
-      else if (name == "swap")
-        options.swap = value != 0;
-      else if (name == "smooth")
-        options.smooth = value != 0;
-      else if (name == "collapse")
-        options.collapse = value != 0;
-      else if (name == "collapseQuality")
-        options.collapseQuality = value;
-      else if (name == "collapseQualityRatio")
-        options.collapseQualityRatio = value;
-      else if (name == "collapseNewEdgeLength")
-        options.collapseNewEdgeLength = value;
-      else if (name == "renumber")
-        options.renumber = value != 0;
-      else if (name == "swapQuality")
-        options.swapQuality = value;
-      else if (name == "badQuality")
-        options.badQuality = value;
-      else if (name == "swapSurface")
-        options.swapSurface = value != 0;
-      else if (name == "smoothQualityGain")
-        options.smoothQualityGain = value;
-      else if (name == "smoothLengthGain")
-        options.smoothLengthGain = value;
-      else if (name == "splitOffset")
-        options.splitOffset = value;
-      else if (name == "maxCavityTets")
-        options.maxCavityTets = static_cast<int>(value);
-      else
-      {
-        std::cerr << "unknown option " << name << "\n";
-        return 2;
-      }
-      start = end + 1;
-    }
+    std::cerr << "unknown option " << unknown << "\n";
+    return 2;
   }
   // The last two columns use the metric the remesher adapted to (the input's,
   // interpolated at the new points) rather than the analytic one: they tell

@@ -11,6 +11,7 @@
 #include "ConformityReport.h"
 #include "MeditIO.h"
 #include "MeshFixtures.h"
+#include "RemeshOverrides.h"
 #include "Remesher.h"
 
 #include <chrono>
@@ -84,6 +85,13 @@ int main(int argc, char** argv)
   const int adaptations = std::atoi(argv[4]);
   const std::string dir = argv[5];
   const std::string mmg = argc > 6 ? argv[6] : "";
+  paraadapt::RemeshOptions remeshOptions; // ParaAdapt's side: the defaults, or PARAADAPT_REMESH
+  std::string unknown;
+  if (!paraadapt_bench::ApplyRemeshOverrides(remeshOptions, unknown))
+  {
+    std::cerr << "unknown option " << unknown << "\n";
+    return 2;
+  }
   TetMesh input;
   std::string error;
   const std::string source = argv[3];
@@ -117,7 +125,7 @@ int main(int argc, char** argv)
       else
       {
         const auto start = std::chrono::steady_clock::now();
-        const RemeshResult result = Remesh(mesh);
+        const RemeshResult result = Remesh(mesh, remeshOptions);
         seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!result.ok)
         {
