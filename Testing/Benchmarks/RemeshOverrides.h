@@ -12,6 +12,54 @@
 
 namespace paraadapt_bench
 {
+using Options = paraadapt::RemeshOptions;
+
+template<class T>
+struct RemeshOverride
+{
+  const char* name;
+  T Options::*member;
+};
+
+/// Sets the option called `name` from `value`; false if there is none.
+inline bool SetRemeshOption(Options& options, const std::string& name, double value)
+{
+  static const RemeshOverride<double> reals[] = { { "insertionDistance",
+                                                    &Options::insertionDistance },
+    { "featureInsertionDistance", &Options::featureInsertionDistance },
+    { "insertionQuality", &Options::insertionQuality },
+    { "collapseQuality", &Options::collapseQuality },
+    { "collapseQualityRatio", &Options::collapseQualityRatio },
+    { "collapseNewEdgeLength", &Options::collapseNewEdgeLength },
+    { "swapQuality", &Options::swapQuality }, { "badQuality", &Options::badQuality },
+    { "smoothQualityGain", &Options::smoothQualityGain },
+    { "smoothLengthGain", &Options::smoothLengthGain }, { "splitOffset", &Options::splitOffset } };
+  static const RemeshOverride<int> counts[] = { { "passes", &Options::passes },
+    { "maxCavityTets", &Options::maxCavityTets } };
+  static const RemeshOverride<bool> switches[] = { { "delaunay", &Options::delaunayInsertion },
+    { "swap", &Options::swap }, { "smooth", &Options::smooth }, { "collapse", &Options::collapse },
+    { "renumber", &Options::renumber }, { "swapSurface", &Options::swapSurface } };
+  for (const auto& o : reals)
+    if (name == o.name)
+    {
+      options.*o.member = value;
+      return true;
+    }
+  for (const auto& o : counts)
+    if (name == o.name)
+    {
+      options.*o.member = static_cast<int>(value);
+      return true;
+    }
+  for (const auto& o : switches)
+    if (name == o.name)
+    {
+      options.*o.member = value != 0;
+      return true;
+    }
+  return false;
+}
+
 /// Applies the overrides of PARAADAPT_REMESH (if set) to `options`; false,
 /// with the offending name in `unknown`, on a name it does not know.
 inline bool ApplyRemeshOverrides(paraadapt::RemeshOptions& options, std::string& unknown)
@@ -28,45 +76,7 @@ inline bool ApplyRemeshOverrides(paraadapt::RemeshOptions& options, std::string&
     const std::size_t eq = item.find('=');
     const std::string name = item.substr(0, eq);
     const double value = eq == std::string::npos ? 1.0 : std::atof(item.c_str() + eq + 1);
-    if (name == "insertionDistance")
-      options.insertionDistance = value;
-    else if (name == "featureInsertionDistance")
-      options.featureInsertionDistance = value;
-    else if (name == "insertionQuality")
-      options.insertionQuality = value;
-    else if (name == "delaunay")
-      options.delaunayInsertion = value != 0;
-    else if (name == "passes")
-      options.passes = static_cast<int>(value);
-    else if (name == "swap")
-      options.swap = value != 0;
-    else if (name == "smooth")
-      options.smooth = value != 0;
-    else if (name == "collapse")
-      options.collapse = value != 0;
-    else if (name == "collapseQuality")
-      options.collapseQuality = value;
-    else if (name == "collapseQualityRatio")
-      options.collapseQualityRatio = value;
-    else if (name == "collapseNewEdgeLength")
-      options.collapseNewEdgeLength = value;
-    else if (name == "renumber")
-      options.renumber = value != 0;
-    else if (name == "swapQuality")
-      options.swapQuality = value;
-    else if (name == "badQuality")
-      options.badQuality = value;
-    else if (name == "swapSurface")
-      options.swapSurface = value != 0;
-    else if (name == "smoothQualityGain")
-      options.smoothQualityGain = value;
-    else if (name == "smoothLengthGain")
-      options.smoothLengthGain = value;
-    else if (name == "splitOffset")
-      options.splitOffset = value;
-    else if (name == "maxCavityTets")
-      options.maxCavityTets = static_cast<int>(value);
-    else
+    if (!SetRemeshOption(options, name, value))
     {
       unknown = name;
       return false;
