@@ -93,6 +93,10 @@ int main(int argc, char** argv)
     std::fflush(stdout);
   }
   std::cout << report.Format();
+  // Unrounded, for judging the goals: the table's 0.500 may be 0.4997.
+  std::printf("exact: unit %.6f %% lengths %.6f %.6f min q %.6f\n",
+    100.0 * report.lengthUnit / std::max<std::int64_t>(report.edges, 1), report.lengthMin,
+    report.lengthMax, report.qualityMin);
   if (argc > 5 && !WriteMeditMesh(argv[5], mesh, error))
   {
     std::cerr << error << "\n";

@@ -28,21 +28,20 @@ for setting in "${settings[@]}"; do
   if [ -n "$setting" ]; then
     overrides=${overrides:+$overrides,}$setting
   fi
-  # The last adaptation's row: adap, tets in, tets out, s, tets/s, unit %, min q, range, ...
+  # The final mesh's unrounded figures (BenchRemesh's "exact:" line): the goals
+  # are judged on them, not on the table's rounding (0.4997 prints as 0.500).
   row=$(PARAADAPT_REMESH="$overrides" "$bench" "$case" "$mesh" "$adaptations" |
-    awk -v n="$adaptations" '$1 == n && NF >= 10 { print $6, $7, $8 }')
+    awk '$1 == "exact:" { print $3, $6, $7, $10 }')
   if [ -z "$row" ]; then
     echo "no result for '${setting:-defaults}'" >&2
     exit 1
   fi
-  read -r unit quality range <<<"$row"
-  low=${range%-*}
-  high=${range#*-}
+  read -r unit low high quality <<<"$row"
   ok=$(awk -v u="$unit" -v q="$quality" -v lo="$low" -v hi="$high" \
     'BEGIN { print (u >= 98.5 && q >= 0.5 && lo >= 0.45 && hi <= 1.80) ? "yes" : "no" }')
   if [ "$ok" = yes ]; then
     met=$((met + 1))
   fi
-  printf '%-28s %9s %8s %8s %8s %s\n' "${setting:-defaults}" "$unit" "$low" "$high" "$quality" "$ok"
+  printf '%-28s %9.2f %8.3f %8.3f %8.4f %s\n' "${setting:-defaults}" "$unit" "$low" "$high" "$quality" "$ok"
 done
 echo "$met of ${#settings[@]} settings meet the goals"
