@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <ostream>
 
 namespace paraadapt
@@ -68,15 +67,13 @@ bool ReadSplitShell(RemeshState& state, Index a, Index b, Index t, SplitShell& s
   return true;
 }
 
-/// How far p is from the vertices around the edge (the shell's ring, the
-/// points nearest to its midpoint), beyond the least insertion distance, in
-/// the metric at p: negative if one is closer (the point would make a short
-/// edge). The smallest margin over the ring.
-double RingMargin(
+/// Whether a vertex around the edge (the shell's ring, the points nearest
+/// to its midpoint) lies closer to p than the least insertion distance in
+/// the metric at p: the point would make a short edge.
+bool TooClose(
   const RemeshState& state, const SplitShell& shell, const Point3& p, const SymTensor& m)
 {
   const TetMesh& mesh = state.Mesh;
-  double margin = std::numeric_limits<double>::infinity();
   for (const Index c : state.RingA)
   {
     const double* x = mesh.PointPtr(c);
@@ -90,9 +87,10 @@ double RingMargin(
       : shell.surface && kc == PointKind::Interior;
     const double least =
       offFeature ? state.Options.featureInsertionDistance : state.Options.insertionDistance;
-    margin = std::min(margin, LengthAt(m, d) - least);
+    if (LengthAt(m, d) < least)
+      return true;
   }
-  return margin;
+  return false;
 }
 
 /// Whether the ball that P would get is no worse than the cavity it
@@ -253,8 +251,7 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
   Index q = InvalidIndex;
   SplitShell shell;
   const bool shellRead = ReadSplitShell(state, a, b, t, shell);
-  const double margin = shellRead ? RingMargin(state, shell, p, m) : -1.0;
-  tooClose = margin < 0;
+  tooClose = !shellRead || TooClose(state, shell, p, m);
   // A vertex of the shell near the midpoint (an anisotropic shell is often
   // flat around its edge) refuses the split, and a long edge then stays; a
   // point a little to either side may be far enough from it. Only on edges
@@ -268,7 +265,7 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
       const Point3 moved = MetricMidpoint(state, a, b, side);
       Index movedHint = hint;
       const SymTensor movedMetric = state.Background.Evaluate(moved.data(), movedHint);
-      if (RingMargin(state, shell, moved, movedMetric) >= 0)
+      if (!TooClose(state, shell, moved, movedMetric))
       {
         p = moved;
         m = movedMetric;
