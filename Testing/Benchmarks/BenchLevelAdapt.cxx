@@ -100,7 +100,7 @@ int main(int argc, char** argv)
     options.remesh.verbosity = std::atoi(verbose); // the remesher's lines per pass
     options.remesh.log = &std::cout;
   }
-  std::string unknown; // PARAADAPT_REMESH: the remesher's options, for the serial run too
+  std::string unknown; // PARAADAPT_REMESH: the remesher's options, in every run here
   if (!paraadapt_bench::ApplyRemeshOverrides(options.remesh, unknown))
   {
     std::cerr << "unknown option " << unknown << "\n";
@@ -128,10 +128,14 @@ int main(int argc, char** argv)
     std::cerr << error << "\n";
     return 1;
   }
+  // The start's adaptations take the same options (PARAADAPT_REMESH), quietly.
+  RemeshOptions startOptions = options.remesh;
+  startOptions.verbosity = 0;
+  startOptions.log = nullptr;
   for (int i = 0; i < before; ++i)
   {
     SetAnalyticMetric(mesh, kind, scale);
-    if (!Remesh(mesh).ok)
+    if (!Remesh(mesh, startOptions).ok)
       return 1;
   }
   SetAnalyticMetric(mesh, kind, scale);
