@@ -4,7 +4,9 @@
 // cavity, reconnected to the moved point. Surface points move in their
 // plane, ridge points along their line; the move is kept only if every tet
 // of the ball stays positive and the worst quality improves, by a margin or
-// with the point's worst edge length nearer to 1 (see LengthDeviation).
+// with the point's worst edge length nearer to 1 (see LengthDeviation). A
+// poor ball whose lengths are settled also tries the mean of its tets'
+// ideal apexes, which aims at their shape rather than at their lengths.
 #include "Metric.h"
 #include "Predicates.h"
 #include "RemeshState.h"
@@ -48,6 +50,56 @@ double WorstDeviation(const RemeshState& state, Index p, const std::vector<Index
   for (const Index y : neighbours)
     worst = std::max(worst, LengthDeviation(state.Length(p, y)));
   return worst;
+}
+
+/// Applies M to v (SymTensor order XX, YY, ZZ, XY, YZ, XZ).
+void Multiply(const SymTensor& m, const double v[3], double out[3])
+{
+  out[0] = m[0] * v[0] + m[3] * v[1] + m[5] * v[2];
+  out[1] = m[3] * v[0] + m[1] * v[1] + m[4] * v[2];
+  out[2] = m[5] * v[0] + m[4] * v[1] + m[2] * v[2];
+}
+
+/// The displacement of p towards the mean of its ball's ideal apexes: for
+/// each tet, the point over the centroid of the face opposite p, along the
+/// face's normal in the metric M (M^-1 n), at the height of a regular tet of
+/// the face's mean metric edge length. Moving p there makes the ball's tets
+/// nearer to regular in M, where the length target makes its edges nearer to
+/// unit: the two agree on a good ball and differ on a poor one.
+void IdealApexDisplacement(
+  const RemeshState& state, Index p, const std::vector<Index>& ball, double d[3])
+{
+  const TetMesh& mesh = state.Mesh;
+  const SymTensor& m = state.MetricRef(p);
+  const SymTensor inverse = Inverse(m);
+  const double* x = mesh.PointPtr(p);
+  double sum[3] = { 0, 0, 0 };
+  for (const Index t : ball)
+  {
+    const Index* v = mesh.Tet(t);
+    const int k = static_cast<int>(std::find(v, v + 4, p) - v);
+    const double* a = mesh.PointPtr(v[TetMesh::FaceVertex(k, 0)]);
+    const double* b = mesh.PointPtr(v[TetMesh::FaceVertex(k, 1)]);
+    const double* c = mesh.PointPtr(v[TetMesh::FaceVertex(k, 2)]);
+    const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double bc[3] = { c[0] - b[0], c[1] - b[1], c[2] - b[2] };
+    double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+      ab[0] * ac[1] - ab[1] * ac[0] };
+    // n towards p's side (the tet is positive, so p is strictly on one side).
+    if (n[0] * (x[0] - a[0]) + n[1] * (x[1] - a[1]) + n[2] * (x[2] - a[2]) < 0)
+      for (double& w : n)
+        w = -w;
+    double normal[3];
+    Multiply(inverse, n, normal);
+    const double norm = LengthAt(m, normal);
+    const double edge = (LengthAt(m, ab) + LengthAt(m, ac) + LengthAt(m, bc)) / 3.0;
+    const double height = edge * std::sqrt(2.0 / 3.0);
+    for (int i = 0; i < 3; ++i)
+      sum[i] += (a[i] + b[i] + c[i]) / 3.0 + (norm > 0 ? height * normal[i] / norm : 0.0);
+  }
+  for (int i = 0; i < 3; ++i)
+    d[i] = sum[i] / static_cast<double>(ball.size()) - x[i];
 }
 
 bool Smooth(RemeshState& state, Index p)
@@ -114,10 +166,12 @@ bool Smooth(RemeshState& state, Index p)
   // the edge towards p.
   double target[3] = { 0, 0, 0 };
   double oldDeviation = 0.0;
+  double longest = 0.0;
   for (const Index y : neighbours)
   {
     const double l = state.Length(p, y);
     oldDeviation = std::max(oldDeviation, LengthDeviation(l));
+    longest = std::max(longest, l);
     const double* z = mesh.PointPtr(y);
     for (int c = 0; c < 3; ++c)
       target[c] += z[c] + (x[c] - z[c]) / std::max(l, 1e-12);
@@ -137,13 +191,28 @@ bool Smooth(RemeshState& state, Index p)
   const double lengthBar = oldDeviation * (1.0 - state.Options.smoothLengthGain);
   const Point3 old{ x[0], x[1], x[2] };
   const SymTensor oldMetric = state.MetricRef(p);
-  for (const double step : { 1.0, 0.5, 0.25 })
+  // A poor ball also tries the ideal apexes, after the length target's
+  // steps, once none of its point's edges is left to split: in a one-shot
+  // refinement from a coarse mesh every ball starts poor, and moves made
+  // before the splits left long edges that no later split could take.
+  const double bar = state.Options.smoothIdealApexQuality;
+  const bool poor = oldWorst < bar * bar * bar && longest <= state.Options.splitLength;
+  double ideal[3] = { 0, 0, 0 };
+  if (poor)
   {
+    IdealApexDisplacement(state, p, ball, ideal);
+    if (kind != PointKind::Interior)
+      Project(ideal, feature, kind == PointKind::Ridge);
+  }
+  for (int attempt = 0; attempt < (poor ? 6 : 3); ++attempt)
+  {
+    const double step = attempt % 3 == 0 ? 1.0 : attempt % 3 == 1 ? 0.5 : 0.25;
+    const double* towards = attempt < 3 ? d : ideal;
     Point3 moved;
     for (int c = 0; c < 3; ++c)
-      moved[c] = old[c] + step * d[c];
+      moved[c] = old[c] + step * towards[c];
     if (moved == old)
-      return false;
+      continue;
     Index hint = state.BackgroundHint[p];
     const SymTensor m = state.Background.Evaluate(moved.data(), hint);
     std::copy(moved.begin(), moved.end(), mesh.coords.begin() + 3 * std::size_t(p));
@@ -166,8 +235,12 @@ bool Smooth(RemeshState& state, Index p)
         break;
       }
     }
+    // A move towards the ideal apexes aims at shape; it must not buy it
+    // with the point's worst edge further from unit.
     if (better && !(newWorst > clearBar))
       better = WorstDeviation(state, p, neighbours) < lengthBar;
+    else if (better && attempt >= 3)
+      better = WorstDeviation(state, p, neighbours) <= oldDeviation;
     if (better)
     {
       state.BackgroundHint[p] = hint;

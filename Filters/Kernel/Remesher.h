@@ -91,6 +91,13 @@ struct RemeshOptions
   /// collapseLength: polar-1 93.8 against 93.5 % unit edges on average over
   /// remesh_spread.sh's settings (Documentation/Benchmarks.md).
   double splitOffset = 0.05;
+  /// Smoothing of a point whose ball has a tet below this quality, and
+  /// none of whose edges is longer than splitLength, also tries the mean of
+  /// the ideal apexes of its tets (over each face, the apex of a regular tet
+  /// in the metric) when the unit-length target does not help (0 = never).
+  /// polar-2 met the goals in 10 of 15 perturbed runs against 6 of 15
+  /// without (Documentation/Benchmarks.md).
+  double smoothIdealApexQuality = 0.5;
 };
 
 /// Operation counts of one pass.

@@ -33,7 +33,8 @@ inline bool SetRemeshOption(Options& options, const std::string& name, double va
     { "collapseNewEdgeLength", &Options::collapseNewEdgeLength },
     { "swapQuality", &Options::swapQuality }, { "badQuality", &Options::badQuality },
     { "smoothQualityGain", &Options::smoothQualityGain },
-    { "smoothLengthGain", &Options::smoothLengthGain }, { "splitOffset", &Options::splitOffset } };
+    { "smoothLengthGain", &Options::smoothLengthGain }, { "splitOffset", &Options::splitOffset },
+    { "smoothIdealApexQuality", &Options::smoothIdealApexQuality } };
   static const RemeshOverride<int> counts[] = { { "passes", &Options::passes },
     { "maxCavityTets", &Options::maxCavityTets } };
   static const RemeshOverride<bool> switches[] = { { "delaunay", &Options::delaunayInsertion },

@@ -332,3 +332,62 @@ TEST(Remesher, LongEdgeBesideARingVertexIsSplitOffCentre)
     }
   }
 }
+
+// The ball of one point p: the 8 tets of the regular octahedron of vertices
+// (+-1, 0, 0), (0, +-1, 0), (0, 0, +-1) (corners, which stay), p off its centre
+// at (0.4, 0.2, 0.1), in a uniform metric of size 2. Every edge is short (about
+// 0.5), so the unit-length target lies far outside the ball and its three steps
+// are refused; the mean of the ideal apexes of the 8 faces is the centre, where
+// the ball is as good as it gets.
+TEST(Remesher, APoorBallWhoseLengthTargetFailsMovesToItsIdealApexes)
+{
+  for (const bool ideal : { false, true })
+  {
+    SCOPED_TRACE(ideal ? "ideal apexes" : "no ideal apexes");
+    TetMesh mesh;
+    const Index p = mesh.AddPoint({ 0.4, 0.2, 0.1 });
+    Index v[6];
+    for (int k = 0; k < 6; ++k)
+    {
+      Point3 x{ 0.0, 0.0, 0.0 };
+      x[k / 2] = k % 2 == 0 ? 1.0 : -1.0;
+      v[k] = mesh.AddPoint(x);
+    }
+    for (const int a : { 0, 1 })
+      for (const int b : { 2, 3 })
+        for (const int c : { 4, 5 })
+        {
+          Index t[4] = { p, v[a], v[b], v[c] };
+          if (TetVolume(mesh.PointPtr(t[0]), mesh.PointPtr(t[1]), mesh.PointPtr(t[2]),
+                mesh.PointPtr(t[3])) < 0)
+            std::swap(t[2], t[3]);
+          mesh.AddTet(t[0], t[1], t[2], t[3]);
+        }
+    SetUniformMetric(mesh, 2.0);
+    const double before = Report(mesh).qualityMin;
+    ASSERT_LT(before, 0.5); // below badQuality: a poor ball
+    RemeshOptions options;
+    options.smoothIdealApexQuality = ideal ? 0.5 : 0.0;
+    options.insert = options.collapse = options.swap = false;
+    options.passes = 1;
+    options.renumber = false;
+    const RemeshResult result = Remesh(mesh, options);
+    ASSERT_TRUE(result.ok) << result.error;
+    const ConformityReport report = Report(mesh);
+    EXPECT_TRUE(report.IsValid()) << report.Format();
+    ASSERT_EQ(result.passes.size(), 1u);
+    EXPECT_EQ(result.passes[0].moves, ideal ? 1 : 0);
+    const double* x = mesh.PointPtr(p);
+    if (ideal)
+    {
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(x[c], 0.0, 1e-12);
+      EXPECT_GT(report.qualityMin, 0.8);
+    }
+    else
+    {
+      EXPECT_EQ(x[0], 0.4);
+      EXPECT_EQ(report.qualityMin, before);
+    }
+  }
+}
