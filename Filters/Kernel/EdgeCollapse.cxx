@@ -35,7 +35,8 @@ bool KindsAllow(RemeshState& state, Index a, Index b, bool edgeOnSurface)
 enum class CollapseGoal
 {
   ShortEdge,
-  BadTet
+  BadTet,
+  CloseVertex ///< after a split beside it: no new tet below badQuality
 };
 
 bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = CollapseGoal::ShortEdge)
@@ -95,8 +96,9 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
     if (goal == CollapseGoal::BadTet)
       longestAtA *= 1.5; // a bad tet is worth a longer edge
     std::uint32_t seen = state.NextPointStamp();
+    // The close vertex of a split does not go in a mesh still far from unit.
     for (const Index t : ball)
-      for (int k = 0; k < 4; ++k)
+      for (int k = 0; k < 4 && goal != CollapseGoal::CloseVertex; ++k)
       {
         const Index x = mesh.Tet(t)[k];
         if (x != a && state.PointMark[x] != seen)
@@ -142,6 +144,11 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
     const double good = state.Options.collapseQuality, ratio = state.Options.collapseQualityRatio;
     bar = std::min(oldWorst, good * good * good * ratio * ratio * ratio);
   }
+  else if (goal == CollapseGoal::CloseVertex)
+  {
+    const double bad = state.Options.badQuality;
+    bar = std::min(oldWorst, bad * bad * bad);
+  }
   for (const Index t : ball)
   {
     const Index* v = mesh.Tet(t);
@@ -152,7 +159,7 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
       if (x == a)
         x = b;
     const double q = state.QualityCubed(w[0], w[1], w[2], w[3]);
-    const bool passes = goal == CollapseGoal::ShortEdge ? !(q < bar) : q > bar;
+    const bool passes = goal == CollapseGoal::BadTet ? q > bar : !(q < bar);
     if (!passes || !state.Positive(w[0], w[1], w[2], w[3]))
       return false;
     change.newTets.push_back(w);
@@ -212,6 +219,11 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
   return true;
 }
 } // namespace
+
+bool CollapsePointOnto(RemeshState& state, Index a, Index b)
+{
+  return Collapse(state, a, b, CollapseGoal::CloseVertex);
+}
 
 std::int64_t CollapseBadTets(RemeshState& state, double qualityBelow)
 {

@@ -93,6 +93,26 @@ bool TooClose(
   return false;
 }
 
+/// The one interior vertex of the shell's ring closer to p than the
+/// insertion distance, or InvalidIndex when there is none or several.
+Index OnlyTooClose(const RemeshState& state, const Point3& p, const SymTensor& m)
+{
+  const TetMesh& mesh = state.Mesh;
+  Index found = InvalidIndex;
+  for (const Index c : state.RingA)
+  {
+    const double* x = mesh.PointPtr(c);
+    const double d[3] = { x[0] - p[0], x[1] - p[1], x[2] - p[2] };
+    if (LengthAt(m, d) < state.Options.insertionDistance)
+    {
+      if (found != InvalidIndex || state.Features.Kind(c) != PointKind::Interior)
+        return InvalidIndex;
+      found = c;
+    }
+  }
+  return found;
+}
+
 /// Whether the ball that P would get is no worse than the cavity it
 /// replaces, or good anyway: a valid cavity can still make flat tets when P
 /// comes close to a face of its boundary.
@@ -274,6 +294,18 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
         break;
       }
     }
+  // One interior vertex of the ring too close to the midpoint of a volume
+  // edge: split anyway, and collapse that vertex onto the new point, so that
+  // neither the long edge nor a short one stays (if the collapse is refused,
+  // the short edge is left to the collapse pass).
+  Index close = InvalidIndex;
+  if (tooClose && shellRead && !shell.surface && state.Options.splitCollapseClose &&
+    state.Options.collapse)
+  {
+    close = OnlyTooClose(state, p, m);
+    if (close != InvalidIndex)
+      tooClose = false;
+  }
   if (tooClose && shellRead && state.Options.verbosity >= 3 && state.Options.log)
     *state.Options.log << "split refused: too close\n";
   if (tooClose)
@@ -296,8 +328,12 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
     state.Created = state.Cavity.NewTets();
     state.NoteNewTets(state.Created);
     ++state.Counts.splits;
+    if (close != InvalidIndex)
+      CollapsePointOnto(state, close, q);
     return true;
   }
+  if (close != InvalidIndex)
+    return false; // the close vertex is only allowed with the Delaunay cavity
   if (result == CavityState::OnSurface && BisectShell(state, a, b, t, p, m, hint))
   {
     ++state.Counts.surfaceSplits;

@@ -266,6 +266,11 @@ private:
 // ---- the operators (one file each), each returning the number applied ----
 std::int64_t SplitLongEdges(RemeshState& state);
 std::int64_t CollapseShortEdges(RemeshState& state);
+/// Collapses point a, the ring vertex too close to the point b a split has
+/// just inserted, onto b: new edges up to collapseNewEdgeLength, and no new
+/// tet below badQuality unless the ball had one. False, the mesh unchanged,
+/// when refused.
+bool CollapsePointOnto(RemeshState& state, Index a, Index b);
 /// Collapses an edge of every tet below `qualityBelow` when that raises the
 /// worst quality of the ball (any edge length, new edges up to 1.5 x longer).
 /// Not the tets with a point on a cut (RemeshState::IsOnCut), which the next

@@ -91,6 +91,11 @@ struct RemeshOptions
   /// collapseLength: polar-1 93.8 against 93.5 % unit edges on average over
   /// remesh_spread.sh's settings (Documentation/Benchmarks.md).
   double splitOffset = 0.05;
+  /// A split refused for one interior ring vertex too close to the
+  /// midpoint goes on, and that vertex is collapsed onto the new point.
+  /// Off: polar-1 gains 0.8 point of unit edges with it, but the one-shot
+  /// speed case is 17 % slower and 0.14 point lower (Documentation/Benchmarks.md).
+  bool splitCollapseClose = false;
   /// Smoothing of a point whose ball has a tet below this quality, and
   /// none of whose edges is longer than splitLength, also tries the mean of
   /// the ideal apexes of its tets (over each face, the apex of a regular tet

@@ -38,6 +38,7 @@ inline bool SetRemeshOption(Options& options, const std::string& name, double va
   static const RemeshOverride<int> counts[] = { { "passes", &Options::passes },
     { "maxCavityTets", &Options::maxCavityTets } };
   static const RemeshOverride<bool> switches[] = { { "delaunay", &Options::delaunayInsertion },
+    { "splitCollapseClose", &Options::splitCollapseClose },
     { "swap", &Options::swap }, { "smooth", &Options::smooth }, { "collapse", &Options::collapse },
     { "renumber", &Options::renumber }, { "swapSurface", &Options::swapSurface } };
   for (const auto& o : reals)

@@ -333,6 +333,62 @@ TEST(Remesher, LongEdgeBesideARingVertexIsSplitOffCentre)
   }
 }
 
+// The shell of a long edge ab (length 2, unit metric) whose ring has one
+// interior vertex c 0.5 from the midpoint: closer than insertionDistance
+// (0.6) there and at every offset the edge may try. A fifth point d closes
+// c's ball. With splitCollapseClose the edge is split at its midpoint and c
+// is collapsed onto the new point; without it, ab and c stay.
+TEST(Remesher, ACloseInteriorVertexIsCollapsedOntoTheSplitPoint)
+{
+  for (const bool enabled : { false, true })
+  {
+    SCOPED_TRACE(enabled ? "splitCollapseClose" : "no splitCollapseClose");
+    TetMesh mesh;
+    const Index a = mesh.AddPoint({ 0.0, 0.0, 0.0 });
+    const Index b = mesh.AddPoint({ 2.0, 0.0, 0.0 });
+    const Index c = mesh.AddPoint({ 1.0, 0.5, 0.0 });
+    const Index ring[4] = { c, mesh.AddPoint({ 1.0, 0.0, 0.95 }), mesh.AddPoint({ 1.0, -0.95, 0.0 }),
+      mesh.AddPoint({ 1.0, 0.0, -0.95 }) };
+    const Index d = mesh.AddPoint({ 1.0, 1.25, 0.0 });
+    auto addPositive = [&mesh](Index p, Index q, Index r, Index s) {
+      if (TetVolume(mesh.PointPtr(p), mesh.PointPtr(q), mesh.PointPtr(r), mesh.PointPtr(s)) < 0)
+        std::swap(r, s);
+      mesh.AddTet(p, q, r, s);
+    };
+    for (int k = 0; k < 4; ++k)
+      addPositive(a, b, ring[k], ring[(k + 1) % 4]);
+    for (const Index end : { a, b })
+      for (const Index r : { ring[1], ring[3] })
+        addPositive(d, end, c, r);
+    SetUniformMetric(mesh, 1.0);
+    RemeshOptions options;
+    options.splitCollapseClose = enabled;
+    options.passes = 1;
+    options.splitSweeps = 1;
+    options.swap = options.smooth = false;
+    options.renumber = false;
+    const RemeshResult result = Remesh(mesh, options);
+    ASSERT_TRUE(result.ok) << result.error;
+    EXPECT_TRUE(Report(mesh).IsValid()) << Report(mesh).Format();
+    bool usesC = false, hasAB = false;
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    {
+      if (!mesh.IsTetAlive(t))
+        continue;
+      const Index* v = mesh.Tet(t);
+      const bool withA = std::find(v, v + 4, a) != v + 4, withB = std::find(v, v + 4, b) != v + 4;
+      for (int k = 0; k < 4; ++k) // by place: a later split may reuse c's index
+      {
+        const double* x = mesh.PointPtr(v[k]);
+        usesC = usesC || (x[0] == 1.0 && x[1] == 0.5 && x[2] == 0.0);
+      }
+      hasAB = hasAB || (withA && withB);
+    }
+    EXPECT_EQ(usesC, !enabled);
+    EXPECT_EQ(hasAB, !enabled);
+  }
+}
+
 // The ball of one point p: the 8 tets of the regular octahedron of vertices
 // (+-1, 0, 0), (0, +-1, 0), (0, 0, +-1) (corners, which stay), p off its centre
 // at (0.4, 0.2, 0.1), in a uniform metric of size 2. Every edge is short (about
