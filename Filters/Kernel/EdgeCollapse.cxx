@@ -95,20 +95,23 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
     double longestAtA = state.Options.collapseNewEdgeLength;
     if (goal == CollapseGoal::BadTet)
       longestAtA *= 1.5; // a bad tet is worth a longer edge
-    std::uint32_t seen = state.NextPointStamp();
     // The close vertex of a split does not go in a mesh still far from unit.
-    for (const Index t : ball)
-      for (int k = 0; k < 4 && goal != CollapseGoal::CloseVertex; ++k)
-      {
-        const Index x = mesh.Tet(t)[k];
-        if (x != a && state.PointMark[x] != seen)
+    if (goal != CollapseGoal::CloseVertex)
+    {
+      const std::uint32_t seen = state.NextPointStamp();
+      for (const Index t : ball)
+        for (int k = 0; k < 4; ++k)
         {
-          state.PointMark[x] = seen;
-          longestAtA = std::max(longestAtA, state.Length(a, x));
+          const Index x = mesh.Tet(t)[k];
+          if (x != a && state.PointMark[x] != seen)
+          {
+            state.PointMark[x] = seen;
+            longestAtA = std::max(longestAtA, state.Length(a, x));
+          }
         }
-      }
+    }
     // The new edges join b to the vertices of the tets of a that lose a.
-    seen = state.NextPointStamp();
+    const std::uint32_t seen = state.NextPointStamp();
     for (const Index t : ball)
     {
       const Index* v = mesh.Tet(t);

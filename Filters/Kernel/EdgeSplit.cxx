@@ -67,49 +67,49 @@ bool ReadSplitShell(RemeshState& state, Index a, Index b, Index t, SplitShell& s
   return true;
 }
 
-/// Whether a vertex around the edge (the shell's ring, the points nearest
-/// to its midpoint) lies closer to p than the least insertion distance in
-/// the metric at p: the point would make a short edge.
+/// Whether the vertex c around the edge lies closer to p than the least
+/// insertion distance in the metric at p: the point would make a short edge.
+bool VertexTooClose(const RemeshState& state, const SplitShell& shell, Index c, const Point3& p,
+  const SymTensor& m)
+{
+  const double* x = state.Mesh.PointPtr(c);
+  const double d[3] = { x[0] - p[0], x[1] - p[1], x[2] - p[2] };
+  // On a ridge (a surface), a vertex off it is held to a smaller distance:
+  // such a vertex hugging the feature would otherwise keep the feature's
+  // edge long for good, and the flat tets between them would stay.
+  const PointKind kc = state.Features.Kind(c);
+  const bool offFeature = shell.ridge
+    ? kc != PointKind::Ridge && kc != PointKind::Corner && kc != PointKind::Frozen
+    : shell.surface && kc == PointKind::Interior;
+  const double least =
+    offFeature ? state.Options.featureInsertionDistance : state.Options.insertionDistance;
+  return LengthAt(m, d) < least;
+}
+
+/// Whether a vertex of the shell's ring (the points nearest to the edge's
+/// midpoint) is too close to p.
 bool TooClose(
   const RemeshState& state, const SplitShell& shell, const Point3& p, const SymTensor& m)
 {
-  const TetMesh& mesh = state.Mesh;
   for (const Index c : state.RingA)
-  {
-    const double* x = mesh.PointPtr(c);
-    const double d[3] = { x[0] - p[0], x[1] - p[1], x[2] - p[2] };
-    // On a ridge (a surface), a vertex off it is held to a smaller distance:
-    // such a vertex hugging the feature would otherwise keep the feature's
-    // edge long for good, and the flat tets between them would stay.
-    const PointKind kc = state.Features.Kind(c);
-    const bool offFeature = shell.ridge
-      ? kc != PointKind::Ridge && kc != PointKind::Corner && kc != PointKind::Frozen
-      : shell.surface && kc == PointKind::Interior;
-    const double least =
-      offFeature ? state.Options.featureInsertionDistance : state.Options.insertionDistance;
-    if (LengthAt(m, d) < least)
+    if (VertexTooClose(state, shell, c, p, m))
       return true;
-  }
   return false;
 }
 
-/// The one interior vertex of the shell's ring closer to p than the
-/// insertion distance, or InvalidIndex when there is none or several.
-Index OnlyTooClose(const RemeshState& state, const Point3& p, const SymTensor& m)
+/// The one vertex of the shell's ring too close to p, if it is interior;
+/// InvalidIndex when there is none, several, or one on a feature.
+Index OnlyTooClose(
+  const RemeshState& state, const SplitShell& shell, const Point3& p, const SymTensor& m)
 {
-  const TetMesh& mesh = state.Mesh;
   Index found = InvalidIndex;
   for (const Index c : state.RingA)
-  {
-    const double* x = mesh.PointPtr(c);
-    const double d[3] = { x[0] - p[0], x[1] - p[1], x[2] - p[2] };
-    if (LengthAt(m, d) < state.Options.insertionDistance)
+    if (VertexTooClose(state, shell, c, p, m))
     {
       if (found != InvalidIndex || state.Features.Kind(c) != PointKind::Interior)
         return InvalidIndex;
       found = c;
     }
-  }
   return found;
 }
 
@@ -302,7 +302,7 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
   if (tooClose && shellRead && !shell.surface && state.Options.splitCollapseClose &&
     state.Options.collapse)
   {
-    close = OnlyTooClose(state, p, m);
+    close = OnlyTooClose(state, shell, p, m);
     if (close != InvalidIndex)
       tooClose = false;
   }

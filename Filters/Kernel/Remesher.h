@@ -94,7 +94,7 @@ struct RemeshOptions
   /// A split refused for one interior ring vertex too close to the
   /// midpoint goes on, and that vertex is collapsed onto the new point.
   /// Off: polar-1 gains 0.8 point of unit edges with it, but the one-shot
-  /// speed case is 17 % slower and 0.14 point lower (Documentation/Benchmarks.md).
+  /// speed case is 16.5 % slower and 0.14 point lower (Documentation/Benchmarks.md).
   bool splitCollapseClose = false;
   /// Smoothing of a point whose ball has a tet below this quality, and
   /// none of whose edges is longer than splitLength, also tries the mean of

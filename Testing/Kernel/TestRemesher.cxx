@@ -421,7 +421,7 @@ TEST(Remesher, APoorBallWhoseLengthTargetFailsMovesToItsIdealApexes)
         }
     SetUniformMetric(mesh, 2.0);
     const double before = Report(mesh).qualityMin;
-    ASSERT_LT(before, 0.5); // below badQuality: a poor ball
+    ASSERT_LT(before, 0.5); // below smoothIdealApexQuality: a poor ball
     RemeshOptions options;
     options.smoothIdealApexQuality = ideal ? 0.5 : 0.0;
     options.insert = options.collapse = options.swap = false;
