@@ -299,7 +299,7 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
   // neither the long edge nor a short one stays (if the collapse is refused,
   // the short edge is left to the collapse pass).
   Index close = InvalidIndex;
-  if (tooClose && shellRead && !shell.surface && state.Options.splitCollapseClose &&
+  if (tooClose && shellRead && !shell.surface && state.CollapseCloseOn &&
     state.Options.collapse)
   {
     close = OnlyTooClose(state, shell, p, m);
@@ -352,7 +352,7 @@ std::int64_t SplitLongEdges(RemeshState& state)
   std::int64_t applied = 0;
   // The ends of split edges and the new points wait for the next sweep, so
   // that a sweep does not split the same neighbourhood over and over.
-  const std::uint32_t locked = state.NextPointStamp();
+  const std::uint32_t locked = state.NextSweepStamp();
   const Index capacity = mesh.TetCapacity();
   for (Index t = 0; t < capacity; ++t)
   {
@@ -366,7 +366,7 @@ std::int64_t SplitLongEdges(RemeshState& state)
     for (int e = 0; e < 6; ++e)
     {
       const Index a = v[TetEdges[e][0]], b = v[TetEdges[e][1]];
-      if (state.PointMark[a] == locked || state.PointMark[b] == locked)
+      if (state.SweepLock[a] == locked || state.SweepLock[b] == locked)
       {
         anyLocked = true;
         continue;
@@ -405,9 +405,9 @@ std::int64_t SplitLongEdges(RemeshState& state)
       continue;
     }
     ++applied;
-    state.GrowPointMarks();
-    state.PointMark[a] = state.PointMark[b] = locked;
-    state.PointMark[mesh.NumberOfPoints() - 1] = locked;
+    state.LockForSweep(a);
+    state.LockForSweep(b);
+    state.LockForSweep(mesh.NumberOfPoints() - 1);
   }
   return applied;
 }

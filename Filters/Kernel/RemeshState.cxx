@@ -84,11 +84,24 @@ std::uint32_t RemeshState::NextPointStamp()
   return this->PointStamp;
 }
 
-void RemeshState::GrowPointMarks()
+std::uint32_t RemeshState::NextSweepStamp()
 {
   const std::size_t np = static_cast<std::size_t>(this->Mesh.NumberOfPoints());
-  if (this->PointMark.size() < np)
-    this->PointMark.resize(np, 0);
+  if (this->SweepLock.size() < np)
+    this->SweepLock.resize(np, 0);
+  if (++this->SweepStamp == 0)
+  {
+    std::fill(this->SweepLock.begin(), this->SweepLock.end(), 0u);
+    this->SweepStamp = 1;
+  }
+  return this->SweepStamp;
+}
+
+void RemeshState::LockForSweep(Index p)
+{
+  if (this->SweepLock.size() <= static_cast<std::size_t>(p))
+    this->SweepLock.resize(static_cast<std::size_t>(this->Mesh.NumberOfPoints()), 0);
+  this->SweepLock[p] = this->SweepStamp;
 }
 
 double RemeshState::Length(Index a, Index b) const
@@ -417,6 +430,7 @@ void RemeshState::Reserve(std::size_t tets, std::size_t points)
   this->MetricDets.reserve(points);
   this->SmoothRefused.reserve(points);
   this->PointMark.reserve(points);
+  this->SweepLock.reserve(points);
   this->TetQualities.reserve(tets);
   this->TetQualitiesCubed.reserve(tets);
   this->TetLengthFlags.reserve(tets);
@@ -451,6 +465,8 @@ void RemeshState::Renumber()
   PermuteValues(this->OnCut, pointOrder, char(0));
   std::fill(this->PointMark.begin(), this->PointMark.end(), 0u); // older than any stamp
   this->PointMark.resize(static_cast<std::size_t>(kept), 0u);
+  std::fill(this->SweepLock.begin(), this->SweepLock.end(), 0u);
+  this->SweepLock.resize(static_cast<std::size_t>(kept), 0u);
   this->Features.Renumber(oldToNew, kept);
   this->PoorBallRefused.Clear(); // its point lists would need renaming; they are only asked again
   for (EdgeMemo* edges :

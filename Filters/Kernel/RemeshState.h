@@ -144,6 +144,8 @@ public:
   /// keeps the sweeps repairing around the moves; Benchmarks.md).
   void NoteMoved(Index p, const std::vector<Index>& ball, const std::vector<Index>& neighbours);
   int Pass = 1;
+  /// splitCollapseClose applies in this pass (Remesh decides, pass by pass).
+  bool CollapseCloseOn = false;
   RemeshPassCounts Counts;
   mutable std::vector<double> MetricDets; // per point, -1 until computed (SPD: > 0)
   mutable std::vector<double> TetQualities, TetQualitiesCubed; // per tet, Unknown until computed
@@ -239,8 +241,15 @@ public:
   std::vector<std::uint32_t> PointMark;
   std::uint32_t PointStamp = 0;
   std::uint32_t NextPointStamp();
-  /// Grows PointMark to the point count without starting a new stamp.
-  void GrowPointMarks();
+  /// The split sweep's locks (SplitLongEdges): apart from PointMark, so that
+  /// an operation inside the sweep (the close-vertex collapse) starting new
+  /// point stamps does not unlock the points split earlier in it.
+  std::vector<std::uint32_t> SweepLock;
+  std::uint32_t SweepStamp = 0;
+  /// A new sweep's stamp; SweepLock grown to the point count.
+  std::uint32_t NextSweepStamp();
+  /// Locks p for the current sweep (grows SweepLock for new points).
+  void LockForSweep(Index p);
 
 private:
   /// PointTet from the live tets (at the start, and after Renumber).

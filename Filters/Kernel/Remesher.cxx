@@ -187,6 +187,15 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
       renumberedTets = tets;
     }
     state.PruneRefused();
+    if (result.passes.empty())
+      state.CollapseCloseOn = options.splitCollapseClose && std::isinf(options.splitCollapseCloseAfter);
+    else
+    {
+      const RemeshPassCounts& last = result.passes.back();
+      state.CollapseCloseOn = options.splitCollapseClose &&
+        double(last.splits + last.surfaceSplits) <
+          options.splitCollapseCloseAfter * double(last.tets);
+    }
     state.Counts = RemeshPassCounts();
     state.Counts.pass = pass;
     state.Counts.tetsAtStart = mesh.NumberOfTets();

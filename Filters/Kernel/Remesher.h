@@ -92,10 +92,15 @@ struct RemeshOptions
   /// remesh_spread.sh's settings (Documentation/Benchmarks.md).
   double splitOffset = 0.05;
   /// A split refused for one interior ring vertex too close to the
-  /// midpoint goes on, and that vertex is collapsed onto the new point.
-  /// Off: polar-1 gains 0.8 point of unit edges with it, but the one-shot
-  /// speed case is 16.5 % slower and 0.14 point lower (Documentation/Benchmarks.md).
+  /// midpoint goes on, and that vertex is collapsed onto the new point, in
+  /// the passes after one that split fewer edges than splitCollapseCloseAfter
+  /// times its tets (a mesh near unit, where a refused split stays refused;
+  /// in every pass, the one-shot speed case was 16.5 % slower). Off: polar-1
+  /// gains 0.85 point of unit edges, but re-adaptations churn (the cube-linear
+  /// loop is about 20 % slower; Documentation/Benchmarks.md). Infinity: in
+  /// every pass, the first too.
   bool splitCollapseClose = false;
+  double splitCollapseCloseAfter = 0.02;
   /// Smoothing of a point whose ball has a tet below this quality, and
   /// none of whose edges is longer than splitLength, also tries the mean of
   /// the ideal apexes of its tets (over each face, the apex of a regular tet

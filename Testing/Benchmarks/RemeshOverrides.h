@@ -34,7 +34,8 @@ inline bool SetRemeshOption(Options& options, const std::string& name, double va
     { "swapQuality", &Options::swapQuality }, { "badQuality", &Options::badQuality },
     { "smoothQualityGain", &Options::smoothQualityGain },
     { "smoothLengthGain", &Options::smoothLengthGain }, { "splitOffset", &Options::splitOffset },
-    { "smoothIdealApexQuality", &Options::smoothIdealApexQuality } };
+    { "smoothIdealApexQuality", &Options::smoothIdealApexQuality },
+    { "splitCollapseCloseAfter", &Options::splitCollapseCloseAfter } };
   static const RemeshOverride<int> counts[] = { { "passes", &Options::passes },
     { "maxCavityTets", &Options::maxCavityTets } };
   static const RemeshOverride<bool> switches[] = { { "delaunay", &Options::delaunayInsertion },

@@ -363,6 +363,7 @@ TEST(Remesher, ACloseInteriorVertexIsCollapsedOntoTheSplitPoint)
     SetUniformMetric(mesh, 1.0);
     RemeshOptions options;
     options.splitCollapseClose = enabled;
+    options.splitCollapseCloseAfter = std::numeric_limits<double>::infinity(); // pass 1 too
     options.passes = 1;
     options.splitSweeps = 1;
     options.swap = options.smooth = false;
