@@ -6,9 +6,11 @@ A cube of about 5 n^3 tets (Wavelet of n^3 voxels, Tetrahedralize), spread
 over the ranks (RedistributeDataSet). With a .vtu name the cube is made once
 on one rank and saved there, then read back by every later run, so that runs
 on different rank counts see the same mesh. Then: MeshPartition Hilbert (level 1),
-InterfaceExtraction, MeshPartition BFSRestart on the interface (level 2), and
+InterfaceExtraction, MeshPartition BFSRestart on the interface (level 2),
 BFSRestart on the level-1 mesh itself (the per-rank BFS approximation, whose
-interface faces are compared between rank counts). Global ids are made once,
+interface faces are compared between rank counts), and level 2 again from an
+interface that is not gathered (GatherInterface off: each rank partitions the
+interface tets it holds). Global ids are made once,
 before the timed steps. Prints the median of
 `runs` runs of each step, timed on rank 0 around UpdatePipeline. The
 partitioned copy of the cube is written under TMPDIR (default /tmp).
@@ -94,6 +96,10 @@ ts, split = timed(lambda: InterfaceExtraction(Input=level1, Partition=["CELLS", 
 interface = OutputPort(split, 0)
 t2, level2 = timed(partition(interface, "BFSRestart"))
 tb, bfs1 = timed(partition(mesh, "BFSRestart"))
+# Level 2 without the gather: each rank partitions the interface tets it holds.
+tsk, kept = timed(lambda: InterfaceExtraction(Input=level1, Partition=["CELLS", "partition"],
+                                              GatherInterface=0))
+t2k, level2k = timed(partition(OutputPort(kept, 0), "BFSRestart"))
 
 print("ranks %d, %d tets, %d parts, median of %d runs" % (ranks, tets, parts, runs))
 print("| step | tets | time (s) | interface faces |")
@@ -102,3 +108,6 @@ print("| level 1, Hilbert | %d | %.3f | %d |" % (tets, t1, faces(level1)))
 print("| InterfaceExtraction | %d | %.3f | |" % (tets, ts))
 print("| level 2, BFSRestart | %d | %.3f | %d |" % (counted_tets(level2), t2, faces(level2)))
 print("| level 1, BFSRestart (per rank) | %d | %.3f | %d |" % (tets, tb, faces(bfs1)))
+print("| InterfaceExtraction, not gathered | %d | %.3f | |" % (tets, tsk))
+print("| level 2, BFSRestart per rank (not gathered) | %d | %.3f | %d |"
+      % (counted_tets(level2k), t2k, faces(level2k)))
