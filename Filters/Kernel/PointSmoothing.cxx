@@ -192,11 +192,13 @@ bool Smooth(RemeshState& state, Index p)
   const Point3 old{ x[0], x[1], x[2] };
   const SymTensor oldMetric = state.MetricRef(p);
   // A poor ball also tries the ideal apexes, after the length target's
-  // steps, once none of its point's edges is left to split: in a one-shot
-  // refinement from a coarse mesh every ball starts poor, and moves made
-  // before the splits left long edges that no later split could take.
+  // steps, once its point's edges are near unit: in a one-shot refinement
+  // from a coarse mesh every ball starts poor, and moves made before the
+  // splits left long edges that no later split could take. Near, not below
+  // splitLength: a sliver beside an edge a little too long to split without
+  // a too-close point stayed (Remesher.h).
   const double bar = state.Options.smoothIdealApexQuality;
-  const bool poor = oldWorst < bar * bar * bar && longest <= state.Options.splitLength;
+  const bool poor = oldWorst < bar * bar * bar && longest <= state.Options.smoothIdealApexLength;
   double ideal[3] = { 0, 0, 0 };
   if (poor)
   {

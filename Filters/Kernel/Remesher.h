@@ -102,12 +102,19 @@ struct RemeshOptions
   bool splitCollapseClose = false;
   double splitCollapseCloseAfter = 0.02;
   /// Smoothing of a point whose ball has a tet below this quality, and
-  /// none of whose edges is longer than splitLength, also tries the mean of
-  /// the ideal apexes of its tets (over each face, the apex of a regular tet
-  /// in the metric) when the unit-length target does not help (0 = never).
-  /// polar-2 met the goals in 10 of 15 perturbed runs against 6 of 15
-  /// without (Documentation/Benchmarks.md).
+  /// none of whose edges is longer than smoothIdealApexLength, also tries the
+  /// mean of the ideal apexes of its tets (over each face, the apex of a
+  /// regular tet in the metric) when the unit-length target does not help
+  /// (0 = never). Serially it gains on the polar cases (polar-1 93.9 -> 94.1
+  /// % unit edges over 15 perturbed runs; Documentation/Benchmarks.md).
   double smoothIdealApexQuality = 0.5;
+  /// 1.1 sqrt 2, a little over splitLength (the bound collapses may make):
+  /// a sliver beside an edge just too long, but not splittable, then moves
+  /// too. With splitLength itself, cube-linear's worst tet in one perturbed
+  /// run was such a sliver (0.44), and the loop's worst quality on
+  /// cube-linear fell to 0.43 in one of five runs; with 1.25 sqrt 2 the
+  /// one-shot speed case kept edges up to 3.3 (Documentation/Benchmarks.md).
+  double smoothIdealApexLength = 1.5556349186104046;
 };
 
 /// Operation counts of one pass.

@@ -35,6 +35,7 @@ inline bool SetRemeshOption(Options& options, const std::string& name, double va
     { "smoothQualityGain", &Options::smoothQualityGain },
     { "smoothLengthGain", &Options::smoothLengthGain }, { "splitOffset", &Options::splitOffset },
     { "smoothIdealApexQuality", &Options::smoothIdealApexQuality },
+    { "smoothIdealApexLength", &Options::smoothIdealApexLength },
     { "splitCollapseCloseAfter", &Options::splitCollapseCloseAfter } };
   static const RemeshOverride<int> counts[] = { { "passes", &Options::passes },
     { "maxCavityTets", &Options::maxCavityTets } };

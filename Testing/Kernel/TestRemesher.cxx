@@ -396,38 +396,55 @@ TEST(Remesher, ACloseInteriorVertexIsCollapsedOntoTheSplitPoint)
 // 0.5), so the unit-length target lies far outside the ball and its three steps
 // are refused; the mean of the ideal apexes of the 8 faces is the centre, where
 // the ball is as good as it gets.
+namespace
+{
+/// The octahedron ball above; returns p.
+Index MakePoorOctahedronBall(TetMesh& mesh)
+{
+  const Index p = mesh.AddPoint({ 0.4, 0.2, 0.1 });
+  Index v[6];
+  for (int k = 0; k < 6; ++k)
+  {
+    Point3 x{ 0.0, 0.0, 0.0 };
+    x[k / 2] = k % 2 == 0 ? 1.0 : -1.0;
+    v[k] = mesh.AddPoint(x);
+  }
+  for (const int a : { 0, 1 })
+    for (const int b : { 2, 3 })
+      for (const int c : { 4, 5 })
+      {
+        Index t[4] = { p, v[a], v[b], v[c] };
+        if (TetVolume(mesh.PointPtr(t[0]), mesh.PointPtr(t[1]), mesh.PointPtr(t[2]),
+              mesh.PointPtr(t[3])) < 0)
+          std::swap(t[2], t[3]);
+        mesh.AddTet(t[0], t[1], t[2], t[3]);
+      }
+  SetUniformMetric(mesh, 2.0);
+  return p;
+}
+
+/// Smoothing alone, one pass.
+RemeshOptions SmoothingOnly()
+{
+  RemeshOptions options;
+  options.insert = options.collapse = options.swap = false;
+  options.passes = 1;
+  options.renumber = false;
+  return options;
+}
+} // namespace
+
 TEST(Remesher, APoorBallWhoseLengthTargetFailsMovesToItsIdealApexes)
 {
   for (const bool ideal : { false, true })
   {
     SCOPED_TRACE(ideal ? "ideal apexes" : "no ideal apexes");
     TetMesh mesh;
-    const Index p = mesh.AddPoint({ 0.4, 0.2, 0.1 });
-    Index v[6];
-    for (int k = 0; k < 6; ++k)
-    {
-      Point3 x{ 0.0, 0.0, 0.0 };
-      x[k / 2] = k % 2 == 0 ? 1.0 : -1.0;
-      v[k] = mesh.AddPoint(x);
-    }
-    for (const int a : { 0, 1 })
-      for (const int b : { 2, 3 })
-        for (const int c : { 4, 5 })
-        {
-          Index t[4] = { p, v[a], v[b], v[c] };
-          if (TetVolume(mesh.PointPtr(t[0]), mesh.PointPtr(t[1]), mesh.PointPtr(t[2]),
-                mesh.PointPtr(t[3])) < 0)
-            std::swap(t[2], t[3]);
-          mesh.AddTet(t[0], t[1], t[2], t[3]);
-        }
-    SetUniformMetric(mesh, 2.0);
+    const Index p = MakePoorOctahedronBall(mesh);
     const double before = Report(mesh).qualityMin;
     ASSERT_LT(before, 0.5); // below smoothIdealApexQuality: a poor ball
-    RemeshOptions options;
+    RemeshOptions options = SmoothingOnly();
     options.smoothIdealApexQuality = ideal ? 0.5 : 0.0;
-    options.insert = options.collapse = options.swap = false;
-    options.passes = 1;
-    options.renumber = false;
     const RemeshResult result = Remesh(mesh, options);
     ASSERT_TRUE(result.ok) << result.error;
     const ConformityReport report = Report(mesh);
@@ -446,5 +463,26 @@ TEST(Remesher, APoorBallWhoseLengthTargetFailsMovesToItsIdealApexes)
       EXPECT_EQ(x[0], 0.4);
       EXPECT_EQ(report.qualityMin, before);
     }
+  }
+}
+
+// The same ball: p's longest edge, to (-1, 0, 0), is sqrt(2.01) / 2 = 0.709
+// long. The ideal apexes are tried only while no edge of p is longer than
+// smoothIdealApexLength.
+TEST(Remesher, IdealApexesWaitForTheLongEdgesOfThePoint)
+{
+  for (const double bound : { 0.70, 0.72 })
+  {
+    SCOPED_TRACE(bound);
+    TetMesh mesh;
+    const Index p = MakePoorOctahedronBall(mesh);
+    RemeshOptions options = SmoothingOnly();
+    options.smoothIdealApexLength = bound;
+    const RemeshResult result = Remesh(mesh, options);
+    ASSERT_TRUE(result.ok) << result.error;
+    ASSERT_EQ(result.passes.size(), 1u);
+    const bool tried = bound > 0.709;
+    EXPECT_EQ(result.passes[0].moves, tried ? 1 : 0);
+    EXPECT_EQ(mesh.PointPtr(p)[0] == 0.4, !tried);
   }
 }
