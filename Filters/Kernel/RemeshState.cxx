@@ -58,43 +58,38 @@ void RemeshState::RebuildPointTets()
         this->PointTet[mesh.Tet(t)[k]] = t;
 }
 
+namespace
+{
+/// The next stamp of a set of marks grown to `size`; on wrap-around every
+/// mark is cleared, so that no old mark equals a new stamp.
+std::uint32_t NextStamp(std::vector<std::uint32_t>& marks, std::uint32_t& stamp, std::size_t size)
+{
+  if (marks.size() < size)
+    marks.resize(size, 0);
+  if (++stamp == 0)
+  {
+    std::fill(marks.begin(), marks.end(), 0u);
+    stamp = 1;
+  }
+  return stamp;
+}
+} // namespace
+
 std::uint32_t RemeshState::NextTetStamp()
 {
-  const std::size_t capacity = static_cast<std::size_t>(this->Mesh.TetCapacity());
-  if (this->TetMark.size() < capacity)
-    this->TetMark.resize(capacity, 0);
-  if (++this->TetStamp == 0)
-  {
-    std::fill(this->TetMark.begin(), this->TetMark.end(), 0u);
-    this->TetStamp = 1;
-  }
-  return this->TetStamp;
+  return NextStamp(this->TetMark, this->TetStamp, static_cast<std::size_t>(this->Mesh.TetCapacity()));
 }
 
 std::uint32_t RemeshState::NextPointStamp()
 {
-  const std::size_t np = static_cast<std::size_t>(this->Mesh.NumberOfPoints());
-  if (this->PointMark.size() < np)
-    this->PointMark.resize(np, 0);
-  if (++this->PointStamp == 0)
-  {
-    std::fill(this->PointMark.begin(), this->PointMark.end(), 0u);
-    this->PointStamp = 1;
-  }
-  return this->PointStamp;
+  return NextStamp(
+    this->PointMark, this->PointStamp, static_cast<std::size_t>(this->Mesh.NumberOfPoints()));
 }
 
 std::uint32_t RemeshState::NextSweepStamp()
 {
-  const std::size_t np = static_cast<std::size_t>(this->Mesh.NumberOfPoints());
-  if (this->SweepLock.size() < np)
-    this->SweepLock.resize(np, 0);
-  if (++this->SweepStamp == 0)
-  {
-    std::fill(this->SweepLock.begin(), this->SweepLock.end(), 0u);
-    this->SweepStamp = 1;
-  }
-  return this->SweepStamp;
+  return NextStamp(
+    this->SweepLock, this->SweepStamp, static_cast<std::size_t>(this->Mesh.NumberOfPoints()));
 }
 
 void RemeshState::LockForSweep(Index p)
