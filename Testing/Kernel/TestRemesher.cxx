@@ -337,12 +337,17 @@ TEST(Remesher, LongEdgeBesideARingVertexIsSplitOffCentre)
 // interior vertex c 0.5 from the midpoint: closer than insertionDistance
 // (0.6) there and at every offset the edge may try. A fifth point d closes
 // c's ball. With splitCollapseClose the edge is split at its midpoint and c
-// is collapsed onto the new point; without it, ab and c stay.
+// is collapsed onto the new point; without it, ab and c stay. So they do in
+// a first pass with the default splitCollapseCloseAfter, which waits for a
+// pass that split few edges.
 TEST(Remesher, ACloseInteriorVertexIsCollapsedOntoTheSplitPoint)
 {
-  for (const bool enabled : { false, true })
+  for (const int mode : { 0, 1, 2 }) // off, on in every pass, on with its default gate
   {
-    SCOPED_TRACE(enabled ? "splitCollapseClose" : "no splitCollapseClose");
+    const bool enabled = mode == 1;
+    SCOPED_TRACE(mode == 0 ? "no splitCollapseClose"
+                           : mode == 1 ? "splitCollapseClose in every pass"
+                                       : "splitCollapseClose, pass 1 with the default gate");
     TetMesh mesh;
     const Index a = mesh.AddPoint({ 0.0, 0.0, 0.0 });
     const Index b = mesh.AddPoint({ 2.0, 0.0, 0.0 });
@@ -362,8 +367,9 @@ TEST(Remesher, ACloseInteriorVertexIsCollapsedOntoTheSplitPoint)
         addPositive(d, end, c, r);
     SetUniformMetric(mesh, 1.0);
     RemeshOptions options;
-    options.splitCollapseClose = enabled;
-    options.splitCollapseCloseAfter = std::numeric_limits<double>::infinity(); // pass 1 too
+    options.splitCollapseClose = mode != 0;
+    if (mode == 1)
+      options.splitCollapseCloseAfter = std::numeric_limits<double>::infinity(); // pass 1 too
     options.passes = 1;
     options.splitSweeps = 1;
     options.swap = options.smooth = false;
