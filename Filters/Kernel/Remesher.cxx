@@ -187,15 +187,12 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
       renumberedTets = tets;
     }
     state.PruneRefused();
-    if (result.passes.empty())
-      state.CollapseCloseOn = options.splitCollapseClose && std::isinf(options.splitCollapseCloseAfter);
-    else
-    {
-      const RemeshPassCounts& last = result.passes.back();
-      state.CollapseCloseOn = options.splitCollapseClose &&
-        double(last.splits + last.surfaceSplits) <
-          options.splitCollapseCloseAfter * double(last.tets);
-    }
+    // The close-vertex collapse waits for a pass that split few edges.
+    const double closeAfter = options.splitCollapseCloseAfter;
+    const RemeshPassCounts* last = result.passes.empty() ? nullptr : &result.passes.back();
+    state.CollapseCloseOn = options.splitCollapseClose &&
+      (last ? double(last->splits + last->surfaceSplits) < closeAfter * double(last->tets)
+            : std::isinf(closeAfter));
     state.Counts = RemeshPassCounts();
     state.Counts.pass = pass;
     state.Counts.tetsAtStart = mesh.NumberOfTets();

@@ -96,7 +96,7 @@ struct RemeshOptions
   /// the passes after one that split fewer edges than splitCollapseCloseAfter
   /// times its tets (a mesh near unit, where a refused split stays refused;
   /// in every pass, the one-shot speed case was 16.5 % slower). Off: polar-1
-  /// gains 0.85 point of unit edges, but re-adaptations churn (the cube-linear
+  /// gains about 0.8 point of unit edges, but re-adaptations churn (the cube-linear
   /// loop is about 20 % slower; Documentation/Benchmarks.md). Infinity: in
   /// every pass, the first too.
   bool splitCollapseClose = false;
