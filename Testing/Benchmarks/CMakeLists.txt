@@ -2,7 +2,8 @@
 # Documentation/Benchmarks.md); ctest only runs the drivers at tiny sizes (below).
 file(GLOB benchmark_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Bench*.cxx")
 # Drivers with their own main(), printing tables instead of Google Benchmark output.
-set(plain_drivers BenchExtractParts BenchLevelAdapt BenchPartition BenchRemesh BenchRemeshVsMmg)
+set(plain_drivers BenchExtractParts BenchLevelAdapt BenchPartition BenchRemesh BenchRemeshVsMmg
+  BenchWorstTets)
 foreach(bench_source IN LISTS benchmark_sources)
   get_filename_component(bench_name "${bench_source}" NAME_WE)
   add_executable(${bench_name} "${bench_source}")
@@ -44,3 +45,5 @@ paraadapt_add_bench_smoke(RemeshVsMmg "^ParaAdapt +1 .* valid$" $<TARGET_FILE:Be
 paraadapt_add_bench_smoke(LevelAdapt "^levels +[0-9]+ .* valid$" $<TARGET_FILE:BenchLevelAdapt>
   polar-2 2000 ${bench_mesh} 1 4 1 1000 1)
 paraadapt_add_bench_smoke(ExtractParts "^\\| 1024 \\| .* \\| yes \\|$" $<TARGET_FILE:BenchExtractParts> 12 1)
+paraadapt_add_bench_smoke(WorstTets "^  edge lengths: 0-1 " $<TARGET_FILE:BenchWorstTets>
+  cube-linear ${bench_mesh} 2)
