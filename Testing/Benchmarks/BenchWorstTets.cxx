@@ -44,13 +44,6 @@ const char* KindName(PointKind kind)
   }
   return "?";
 }
-
-SymTensor MetricOf(const TetMesh& mesh, Index p)
-{
-  SymTensor m;
-  std::copy_n(mesh.metric.begin() + 6 * std::size_t(p), 6, m.begin());
-  return m;
-}
 } // namespace
 
 int main(int argc, char** argv)
@@ -85,7 +78,7 @@ int main(int argc, char** argv)
     for (int k = 0; k < 4; ++k)
     {
       p[k] = mesh.PointPtr(v[k]);
-      m[k] = MetricOf(mesh, v[k]);
+      m[k] = mesh.Metric(v[k]);
       mp[k] = &m[k];
     }
     qualities.emplace_back(MeanRatioQuality(p, mp), t);
@@ -108,8 +101,8 @@ int main(int argc, char** argv)
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b)
         std::printf(" %d-%d %.3f", a, b,
-          EdgeLength(mesh.PointPtr(v[a]), mesh.PointPtr(v[b]), MetricOf(mesh, v[a]),
-            MetricOf(mesh, v[b])));
+          EdgeLength(mesh.PointPtr(v[a]), mesh.PointPtr(v[b]), mesh.Metric(v[a]),
+            mesh.Metric(v[b])));
     std::printf("\n");
   }
   return 0;
