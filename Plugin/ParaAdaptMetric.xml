@@ -10,8 +10,8 @@
         non-positive volume (exact orientation), faces of more than two tets, boundary
         faces without a surface triangle, faces whose two tets lie on the same side, and
         surface triangles that are no tet face. The first output is the mesh with the cell
-        arrays quality and volume; the second a table of the two histograms with the counts
-        as field data. Under MPI, entities shared by pieces are counted once.
+        arrays quality, volume, shortest_edge and longest_edge (each tet's edges in the
+        metric); the second a table of the two histograms with the counts as field data. Under MPI, entities shared by pieces are counted once.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -25,6 +25,8 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -124,13 +126,20 @@ void AddCellFigures(vtkUnstructuredGrid* output, const paraadapt::TetMesh& mesh,
   const std::vector<long long>& cellOfTet)
 {
   const vtkIdType nc = output->GetNumberOfCells();
-  vtkNew<vtkDoubleArray> quality, volume;
+  // Per tet: the mean ratio, the volume, and its shortest and longest edge in
+  // the metric (the report's length formula), so that a view coloured by
+  // them shows where the edges leave [0.71, 1.41]. NaN on triangles.
+  vtkNew<vtkDoubleArray> quality, volume, shortest, longest;
   quality->SetName("quality");
   volume->SetName("volume");
-  quality->SetNumberOfTuples(nc);
-  volume->SetNumberOfTuples(nc);
-  quality->Fill(std::numeric_limits<double>::quiet_NaN());
-  volume->Fill(std::numeric_limits<double>::quiet_NaN());
+  shortest->SetName("shortest_edge");
+  longest->SetName("longest_edge");
+  for (vtkDoubleArray* a : { quality.Get(), volume.Get(), shortest.Get(), longest.Get() })
+  {
+    a->SetNumberOfTuples(nc);
+    a->Fill(std::numeric_limits<double>::quiet_NaN());
+  }
+  static const int edges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
   vtkSMPTools::For(0, static_cast<vtkIdType>(cellOfTet.size()), [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType t = b; t < e; ++t)
     {
@@ -144,12 +153,25 @@ void AddCellFigures(vtkUnstructuredGrid* output, const paraadapt::TetMesh& mesh,
         m[i] = mesh.Metric(v[i]);
         mp[i] = &m[i];
       }
-      quality->SetValue(cellOfTet[t], paraadapt::MeanRatioQuality(p, mp));
-      volume->SetValue(cellOfTet[t], paraadapt::TetVolume(p[0], p[1], p[2], p[3]));
+      double low = std::numeric_limits<double>::infinity(), high = 0.0;
+      for (const auto& edge : edges)
+      {
+        const double l =
+          paraadapt::EdgeLength(p[edge[0]], p[edge[1]], m[edge[0]], m[edge[1]]);
+        low = std::min(low, l);
+        high = std::max(high, l);
+      }
+      const vtkIdType cell = cellOfTet[t];
+      quality->SetValue(cell, paraadapt::MeanRatioQuality(p, mp));
+      volume->SetValue(cell, paraadapt::TetVolume(p[0], p[1], p[2], p[3]));
+      shortest->SetValue(cell, low);
+      longest->SetValue(cell, high);
     }
   });
-  output->GetCellData()->AddArray(quality);
-  output->GetCellData()->AddArray(volume);
+  for (vtkDoubleArray* a : { quality.Get(), volume.Get(), shortest.Get(), longest.Get() })
+  {
+    output->GetCellData()->AddArray(a);
+  }
 }
 
 void FillTable(vtkTable* table, const ConformityReport& r)

@@ -6,7 +6,9 @@
  * metric point array (chosen with SetInputArrayToProcess; by default `metric`).
  *
  * Output 0: the mesh with cell arrays `quality` (the benchmark's mean ratio in
- * the metric; NaN on triangles) and `volume` (Euclidean, signed).
+ * the metric), `volume` (Euclidean, signed), and `shortest_edge` and
+ * `longest_edge` (the tet's edge lengths in the metric, the report's formula);
+ * all NaN on triangles.
  * Output 1: a vtkTable of the two histograms (10 buckets each), with the
  * report's counts as field data.
  *

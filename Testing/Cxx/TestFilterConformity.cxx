@@ -162,6 +162,31 @@ TEST(Conformity, OverlappingTetsAreReported)
   EXPECT_TRUE(valid->GetMeshIsValid()) << valid->GetReportText();
 }
 
+// The cell arrays of the shortest and longest edge in the metric: a tet
+// whose edges are 1 and sqrt 2, and one twice as tall, under a size of 0.5
+// (every length doubles); triangles get NaN.
+TEST(Conformity, CellArraysGiveEachTetsShortestAndLongestEdge)
+{
+  const double up[3] = { 0, 0, 1 }, down[3] = { 0, 0, -2 };
+  auto grid = TwoTets(up, down, false);
+  vtkDataArray* size = grid->GetPointData()->GetArray("metric");
+  size->Fill(0.5);
+  const vtkIdType triangle[3] = { 0, 1, 2 };
+  grid->InsertNextCell(VTK_TRIANGLE, 3, triangle);
+  auto filter = RunConformity(grid);
+  vtkCellData* cells = filter->GetOutput()->GetCellData();
+  vtkDataArray* shortest = cells->GetArray("shortest_edge");
+  vtkDataArray* longest = cells->GetArray("longest_edge");
+  ASSERT_NE(shortest, nullptr);
+  ASSERT_NE(longest, nullptr);
+  EXPECT_DOUBLE_EQ(shortest->GetComponent(0, 0), 2.0);
+  EXPECT_DOUBLE_EQ(longest->GetComponent(0, 0), 2.0 * std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(shortest->GetComponent(1, 0), 2.0);
+  EXPECT_DOUBLE_EQ(longest->GetComponent(1, 0), 2.0 * std::sqrt(5.0));
+  EXPECT_TRUE(std::isnan(shortest->GetComponent(2, 0)));
+  EXPECT_TRUE(std::isnan(longest->GetComponent(2, 0)));
+}
+
 TEST(Conformity, OneNineAndSixComponentMetricsAgree)
 {
   auto grid = MakeCube(2);
