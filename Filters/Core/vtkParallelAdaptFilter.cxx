@@ -207,9 +207,9 @@ bool RenameOver(const std::string& temporary, const std::string& path, std::stri
   return true;
 }
 
-/// The pieces `paths` as one mesh in `path`, points merged by global id (so
-/// exactly, never by coordinates), written beside it then renamed. The whole
-/// mesh is in memory here, twice at the merge.
+/// The pieces `paths` as one mesh in `path` (a temporary: the caller renames
+/// it), points merged by global id (so exactly, never by coordinates). The
+/// whole mesh is in memory here, twice at the merge.
 bool WriteGathered(
   const std::vector<std::string>& paths, const std::string& path, std::string& error)
 {
@@ -232,18 +232,45 @@ bool WriteGathered(
     }
   }
   TetMesh whole = paraadapt::MergeByGlobalId(pieces);
-  const std::string temporary = path + ".part";
-  if (!WritePiece(whole, temporary, error))
+  if (!WritePiece(whole, path, error))
   {
-    std::remove(temporary.c_str());
+    vtksys::SystemTools::RemoveFile(path);
     return false;
   }
-  return RenameOver(temporary, path, error);
+  return true;
 }
 
-/// The .pvtu naming `pieces` (paths relative to it), with the arrays of a
-/// piece as written by WritePiece; written beside it then renamed, so that a
-/// reader never sees half of it.
+/// `text` with the five XML special characters escaped, for an attribute.
+std::string XmlEscaped(const std::string& text)
+{
+  std::string out;
+  for (const char ch : text)
+    switch (ch)
+    {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += ch;
+    }
+  return out;
+}
+
+/// The .pvtu naming `pieces` (paths relative to the .pvtu it becomes), with
+/// the arrays of a piece as written by WritePiece, in `path` (a temporary:
+/// the caller renames it, so that a reader never sees half of it).
 bool WriteSummary(
   const std::string& path, const std::vector<std::string>& pieces, std::string& error)
 {
@@ -276,21 +303,18 @@ bool WriteSummary(
          "Name=\"Points\" "
          "NumberOfComponents=\"3\"/>\n    </PPoints>\n";
   for (const std::string& piece : pieces)
-    xml << "    <Piece Source=\"" << piece << "\"/>\n";
+    xml << "    <Piece Source=\"" << XmlEscaped(piece) << "\"/>\n";
   xml << "  </PUnstructuredGrid>\n</VTKFile>\n";
-  const std::string temporary = path + ".part";
+  std::ofstream file(path);
+  file << xml.str();
+  file.close();
+  if (!file)
   {
-    std::ofstream file(temporary);
-    file << xml.str();
-    file.close();
-    if (!file)
-    {
-      error = "cannot write " + temporary;
-      std::remove(temporary.c_str());
-      return false;
-    }
+    error = "cannot write " + path;
+    vtksys::SystemTools::RemoveFile(path);
+    return false;
   }
-  return RenameOver(temporary, path, error);
+  return true;
 }
 
 } // namespace
@@ -719,6 +743,12 @@ int vtkParallelAdaptFilter::RequestData(
     else
       Exchange::SendBlob(c, blob, 0);
   }
+  // A rank that failed late (a part it could not unpack) stops the run here,
+  // before anything of the user's is touched.
+  const bool lateError = AnyRank(!error.empty(), c);
+  failed = failed || lateError;
+  const std::string singleTemporary = scratchDir + "/" + stem + ".vtu.part";
+  const std::string pvtuTemporary = scratchDir + "/" + stem + ".pvtu.part";
   if (!failed && rank == 0)
   {
     std::sort(all.begin(), all.end());
@@ -728,36 +758,47 @@ int vtkParallelAdaptFilter::RequestData(
         error = "piece " + scratchDir + "/" + name + " is missing";
         break;
       }
-    // The single file first, from the scratch pieces: if it fails, the
-    // previous output is still whole.
+    // Every file that can fail to be written is written first, beside the
+    // pieces: the single file from them, and the .pvtu. Until both are on
+    // disk the previous output is as it was.
     if (error.empty() && this->SingleFile)
     {
       std::vector<std::string> scratchPaths;
       for (const std::string& name : all)
         scratchPaths.push_back(scratchDir + "/" + name);
-      WriteGathered(scratchPaths, singleFile, error);
+      WriteGathered(scratchPaths, singleTemporary, error);
     }
-    // Every piece is there: they replace the previous output's, then the .pvtu.
+    if (error.empty())
+    {
+      std::vector<std::string> sources;
+      for (const std::string& name : all)
+        sources.push_back(stem + "/" + name);
+      WriteSummary(pvtuTemporary, sources, error);
+    }
+    // Then only renames, in one directory tree: the pieces over the previous
+    // output's, the single file, and the .pvtu last.
     if (error.empty() && !vtksys::SystemTools::MakeDirectory(pieceDir))
       error = "cannot create " + pieceDir;
     for (std::size_t i = 0; error.empty() && i < all.size(); ++i)
       if (std::rename((scratchDir + "/" + all[i]).c_str(), (pieceDir + "/" + all[i]).c_str()) != 0)
         error = "cannot move " + all[i] + " to " + pieceDir;
-    if (error.empty())
+    if (error.empty() && this->SingleFile)
+      RenameOver(singleTemporary, singleFile, error);
+    if (error.empty() && RenameOver(pvtuTemporary, pvtu, error))
     {
       removeOurPieces(pieceDir, all);
       RemoveEmptyDirectory(scratchDir);
-      std::vector<std::string> sources;
-      for (const std::string& name : all)
-        sources.push_back(stem + "/" + name);
-      WriteSummary(pvtu, sources, error);
+    }
+    if (!error.empty())
+    {
+      vtksys::SystemTools::RemoveFile(singleTemporary); // files only, never a directory
+      vtksys::SystemTools::RemoveFile(pvtuTemporary);
     }
   }
   failed = failed || AnyRank(!error.empty(), c);
   if (failed)
   {
-    if (!error.empty())
-      vtkErrorMacro(<< error);
+    vtkErrorMacro(<< (error.empty() ? std::string("another rank failed: see its message") : error));
     if (rank == 0)
     {
       // This run's pieces, never the user's files.

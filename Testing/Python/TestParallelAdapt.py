@@ -21,6 +21,7 @@ to a .pvtu, then checked from the files alone.
 """
 import json
 import os
+import shutil
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
@@ -231,6 +232,44 @@ failing.UpdatePipeline()
 if rank == 0 and (open(pvtu).read() != before or sorted(os.listdir(os.path.join(out_dir, "adapted"))) != listing
                   or os.path.exists(os.path.join(out_dir, "adapted.partial"))):
     failures.append("a failed run with Overwrite changed the previous output")
+# A run whose last step fails leaves the previous output whole, its single
+# file too: here a directory stands where the new .pvtu's temporary goes, so
+# writing it fails after every piece is on disk.
+whole_pvtu = os.path.join(out_dir, "whole.pvtu")
+ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=whole_pvtu, Overwrite=1, SingleFile=1,
+              ThreadsPerRank=threads, MinimumTetsPerPart=2000).UpdatePipeline()
+
+
+def whole_output():
+    """The previous output's files with their sizes and times (rank 0)."""
+    if rank != 0:
+        return None
+    files = [whole_pvtu, os.path.join(out_dir, "whole.vtu")]
+    files += [os.path.join(out_dir, "whole", name) for name in sorted(os.listdir(os.path.join(out_dir, "whole")))]
+    return [(f, os.path.getsize(f), os.path.getmtime(f)) for f in files]
+
+
+kept_whole = whole_output()
+blocker = os.path.join(out_dir, "whole.partial", "whole.pvtu.part")
+if rank == 0:
+    os.makedirs(blocker, exist_ok=True)
+late = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=whole_pvtu, Overwrite=1, SingleFile=1,
+                     ThreadsPerRank=threads, MinimumTetsPerPart=1000)
+late.UpdatePipeline()
+if rank == 0:
+    if whole_output() != kept_whole:
+        failures.append("a run whose .pvtu could not be written changed the previous output")
+    shutil.rmtree(os.path.dirname(blocker), ignore_errors=True)
+if servermanager.Fetch(late, 0).GetNumberOfCells() != 0:
+    failures.append("a run whose .pvtu could not be written still produced a mesh")
+# A name with XML's special characters: the .pvtu still reads back.
+odd_pvtu = os.path.join(out_dir, "R&D <\"x\">.pvtu")
+ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=odd_pvtu, Overwrite=1,
+              ThreadsPerRank=threads, MinimumTetsPerPart=2000).UpdatePipeline()
+odd = OpenDataFile(odd_pvtu)
+odd.UpdatePipeline()
+if odd.GetDataInformation().GetNumberOfCells() == 0:
+    failures.append("the .pvtu of a name with '&', '<' and '\"' does not read back")
 # SingleFile does not replace a user's .vtu of the same stem without Overwrite.
 mine = os.path.join(out_dir, "mine.vtu")
 if rank == 0:
