@@ -1,6 +1,10 @@
 """Helpers shared by ParaAdapt's pvbatch scripts and tests (run under pvbatch/pvpython)."""
 import os
+import re
+import shutil
 import sys
+import tempfile
+import xml.etree.ElementTree as ElementTree
 
 from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403
@@ -95,6 +99,47 @@ def write_pvtu(source, filename):
     w.CompressorType = "ZLib"
     w.UpdatePipeline()
     return w
+
+
+def replace_pvtu(source, filename):
+    """Writes `source` as the .pvtu `filename` (its pieces in the directory of
+    its stem) without losing what was there if anything fails: it is written
+    whole in a scratch directory beside the target, checked (the .pvtu parses
+    and names pieces that are all there), and only then moved into place, the
+    pieces first and the .pvtu last. In the pieces' directory only files named
+    as its pieces (<stem>_<n>.vtu) are replaced or removed; others stay.
+    Returns an error message, or None."""
+    directory = os.path.dirname(os.path.abspath(filename))
+    stem = os.path.splitext(os.path.basename(filename))[0]
+    try:
+        scratch = tempfile.mkdtemp(prefix="." + stem + ".", suffix=".partial", dir=directory)
+    except OSError as e:
+        return "cannot write in %s: %s" % (directory, e.strerror)
+    try:
+        staged = os.path.join(scratch, stem + ".pvtu")
+        write_pvtu(source, staged)
+        try:
+            sources = [p.get("Source") for p in ElementTree.parse(staged).getroot().iter("Piece")]
+        except (OSError, ElementTree.ParseError):
+            return "cannot write %s (no readable .pvtu came out of the writer)" % filename
+        missing = [s for s in sources if not os.path.isfile(os.path.join(scratch, s))]
+        if not sources or missing:
+            return "cannot write %s (piece %s missing)" % (filename, (missing or ["list"])[0])
+        piece_dir = os.path.join(directory, stem)
+        os.makedirs(piece_dir, exist_ok=True)
+        ours = re.compile(re.escape(stem) + r"_[0-9]+\.vtu$")
+        names = [os.path.basename(s) for s in sources]
+        for name in names:
+            os.replace(os.path.join(scratch, stem, name), os.path.join(piece_dir, name))
+        os.replace(staged, filename)
+        for name in os.listdir(piece_dir):
+            if ours.match(name) and name not in names:
+                os.remove(os.path.join(piece_dir, name))
+        return None
+    except OSError as e:
+        return "cannot write %s: %s" % (filename, e)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
 
 
 def faces_between_parts(pieces, parts):

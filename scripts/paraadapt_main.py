@@ -103,6 +103,9 @@ def main():
         pa.die("output '%s' must end in .pvtu" % args.output)
     if os.path.exists(args.output) and not args.overwrite:
         pa.die("output '%s' exists; pass --overwrite to replace it" % args.output)
+    pieces_dir = os.path.splitext(args.output)[0]
+    if os.path.exists(pieces_dir) and not args.overwrite:
+        pa.die("'%s' exists (the output's pieces go there); pass --overwrite to replace them" % pieces_dir)
     if not os.path.exists(args.input):
         pa.die("input '%s' does not exist" % args.input)
     pa.load_plugin(args.plugin, globals())
@@ -132,12 +135,13 @@ def main():
         conformity = MetricConformity(Input=mesh, Metric=["POINTS", "metric"])
         conformity.PrintReport = 0
         report, valid = pa.conformity_report(conformity)
-        pa.write_pvtu(OutputPort(conformity, 0), args.output)
-        if rank == 0:
-            print("wrote %s (%d pieces)" % (args.output, ranks))
-            print(report, end="")
+        print(report, end="")
         if not valid:
-            pa.die("the mesh is not valid (see the validity line above)")
+            pa.die("the mesh is not valid (see the validity line above); nothing was written")
+        error = pa.replace_pvtu(OutputPort(conformity, 0), args.output)
+        if error:
+            pa.die(error + "; the previous output, if any, is as it was")
+        print("wrote %s (%d pieces)" % (args.output, ranks))
         return
 
     adapt = ParallelAdapt(Input=mesh, Metric=["POINTS", "metric"], FileName=args.output,

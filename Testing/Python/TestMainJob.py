@@ -133,4 +133,46 @@ refused(["--input", with_solution, "--solution", "u", "--metric", "cube-linear",
          "--output", adapted + "x.pvtu"], "--metric with --solution")
 # The same file must not be overwritten without --overwrite.
 refused(["--input", mesh_file, "--output", output], "an existing output without --overwrite")
+# Without --overwrite a directory of the output's stem (where its pieces go)
+# is refused too, and the user's file in it stays.
+lonely_dir = os.path.join(out_dir, "lonely")
+os.makedirs(lonely_dir)
+with open(os.path.join(lonely_dir, "lonely_0.vtu"), "w") as f:
+    f.write("the user's file")
+refused(["--input", mesh_file, "--output", lonely_dir + ".pvtu", "--levels", "0"],
+        "an existing pieces directory without --overwrite")
+if open(os.path.join(lonely_dir, "lonely_0.vtu")).read() != "the user's file":
+    pa.die("a refused run changed a file in the output's pieces directory")
+# An output that cannot be written (its directory is a plain file) is an error.
+with open(os.path.join(out_dir, "afile"), "w") as f:
+    f.write("a plain file")
+refused(["--input", mesh_file, "--output", os.path.join(out_dir, "afile", "x.pvtu"), "--levels", "0"],
+        "an output under a plain file")
+# An invalid mesh (its first tet inverted) is reported and not written.
+inverted = os.path.join(out_dir, "inverted.mesh")
+lines = open(mesh_file).read().split("\n")
+at = next(i for i, line in enumerate(lines) if line.strip() == "Tetrahedra") + 2
+first = lines[at].split()
+first[0], first[1] = first[1], first[0]
+lines[at] = " ".join(first)
+open(inverted, "w").write("\n".join(lines))
+refused(["--input", inverted, "--output", os.path.join(out_dir, "inverted.pvtu"), "--levels", "0"],
+        "an inverted mesh")
+if os.path.exists(os.path.join(out_dir, "inverted.pvtu")) or os.path.exists(os.path.join(out_dir, "inverted")):
+    pa.die("an invalid mesh was written")
+# --overwrite replaces the pieces and the .pvtu, and leaves other files of
+# the pieces' directory alone.
+notes = os.path.join(out_dir, "main", "notes.txt")
+with open(notes, "w") as f:
+    f.write("the user's notes")
+sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", mesh_file, "--metric", "cube-linear",
+            "--output", output, "--levels", "0", "--overwrite"]
+paraadapt_main.main()
+again = OpenDataFile(output)
+again.UpdatePipeline()
+if again.GetDataInformation().GetNumberOfCells() != expected_cells or not os.path.exists(notes):
+    pa.die("--overwrite did not replace the output cleanly (cells %d, notes kept: %s)"
+           % (again.GetDataInformation().GetNumberOfCells(), os.path.exists(notes)))
+if [f for f in os.listdir(out_dir) if f.endswith(".partial")]:
+    pa.die("a scratch directory was left behind: %s" % os.listdir(out_dir))
 print("main job output checked")
