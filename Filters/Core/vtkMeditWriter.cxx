@@ -13,6 +13,7 @@
 #include <vtkInformation.h>
 #include <vtkObjectFactory.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <cstdio>
 #include <string>
@@ -93,20 +94,46 @@ void vtkMeditWriter::WriteData()
     fields[0].values = mesh.metric;
     ok = paraadapt::WriteMeditSolution(solPart, fields, mesh.NumberOfPoints(), error);
   }
-  if (ok)
+  // The pair replaces the previous one whole or not at all: the previous
+  // mesh waits aside until the new solution is in place too.
+  const std::string previous = name + ".previous";
+  const bool hadMesh = ok && vtksys::SystemTools::FileExists(name, true);
+  if (hadMesh && std::rename(name.c_str(), previous.c_str()) != 0)
   {
-    ok = std::rename(meshPart.c_str(), name.c_str()) == 0 &&
-      (!mesh.HasMetric() || std::rename(solPart.c_str(), solName.c_str()) == 0);
-    if (!ok)
-    {
-      error = "cannot rename the temporary files into place";
-    }
+    ok = false;
+    error = "cannot move the previous " + name + " aside";
+  }
+  if (ok && std::rename(meshPart.c_str(), name.c_str()) != 0)
+  {
+    ok = false;
+    error = "cannot rename the temporary mesh into place";
+    if (hadMesh)
+      std::rename(previous.c_str(), name.c_str());
+  }
+  if (ok && mesh.HasMetric() && std::rename(solPart.c_str(), solName.c_str()) != 0)
+  {
+    ok = false;
+    error = "cannot rename the temporary solution into place";
+    std::remove(name.c_str());
+    if (hadMesh)
+      std::rename(previous.c_str(), name.c_str());
   }
   if (!ok)
   {
-    std::remove(meshPart.c_str());
-    std::remove(solPart.c_str());
+    vtksys::SystemTools::RemoveFile(meshPart);
+    vtksys::SystemTools::RemoveFile(solPart);
     vtkErrorMacro("cannot write " << name << ": " << error);
+    return;
+  }
+  if (hadMesh)
+    vtksys::SystemTools::RemoveFile(previous);
+  // Written without a metric over a mesh that had one: the reader would
+  // attach the old solution to the new mesh.
+  if (hadMesh && !mesh.HasMetric() && vtksys::SystemTools::FileExists(solName, true))
+  {
+    vtksys::SystemTools::RemoveFile(solName);
+    vtkWarningMacro("removed " << solName << ", the solution of the mesh " << name
+                               << " replaced (this one is written without a metric)");
   }
 }
 

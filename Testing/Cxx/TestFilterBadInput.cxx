@@ -233,6 +233,40 @@ TEST(BadInput, FailedWriteKeepsTheUsersFile)
   EXPECT_EQ(ReadFileText(name), "the user's file\n");
 }
 
+// A mesh saved with its metric, then saved again over it without one: the
+// old solution must not stay beside the new mesh, where the reader would
+// attach it; the new mesh replaces the old.
+TEST(BadInput, RewritingWithoutAMetricLeavesNoStaleSolution)
+{
+  const std::string name = std::string(PARAADAPT_TEMP_DIR) + "/resaved.mesh";
+  const std::string sol = std::string(PARAADAPT_TEMP_DIR) + "/resaved.sol";
+  std::remove(sol.c_str());
+  auto grid = MakeCube(1);
+  {
+    vtkNew<vtkMeditWriter> writer;
+    writer->SetInputData(grid);
+    writer->SetFileName(name.c_str());
+    writer->Write();
+  }
+  ASSERT_TRUE(std::ifstream(sol).good()) << "the first write made no solution";
+  auto bigger = MakeCube(2);
+  vtkNew<vtkMeditWriter> writer;
+  writer->SetInputData(bigger);
+  writer->SetFileName(name.c_str());
+  writer->WriteSolutionOff();
+  MessageCapture capture(writer);
+  writer->Write();
+  EXPECT_TRUE(capture.Errors().empty()) << capture.Errors();
+  EXPECT_FALSE(std::ifstream(sol).good()) << "the stale solution stayed";
+  EXPECT_NE(capture.Warnings().find("removed " + sol), std::string::npos) << capture.Warnings();
+  vtkNew<vtkMeditReader> reader;
+  reader->SetFileName(name.c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), bigger->GetNumberOfPoints());
+  EXPECT_EQ(reader->GetOutput()->GetPointData()->GetArray("metric"), nullptr);
+  EXPECT_FALSE(std::ifstream(name + ".previous").good());
+}
+
 namespace
 {
 /// Runs SolutionMetric on `grid` with the point array `u`; its error text.
