@@ -67,8 +67,15 @@ bool Collapse(RemeshState& state, Index a, Index b, CollapseGoal goal = Collapse
     return false;
   // Link condition on vertices: the common neighbours of a and b are the
   // ring of the edge, so the collapse cannot pinch the mesh.
-  const std::uint32_t ofA = state.NextPointStamp();
-  const std::uint32_t ofRing = state.NextPointStamp();
+  // The marks below need ofRing > ofA > every older mark: if the stamps
+  // wrapped between the two (every mark was cleared), take two more.
+  std::uint32_t ofA = state.NextPointStamp();
+  std::uint32_t ofRing = state.NextPointStamp();
+  if (ofRing < ofA)
+  {
+    ofA = state.NextPointStamp();
+    ofRing = state.NextPointStamp();
+  }
   for (const Index t : ball)
   {
     const Index* v = mesh.Tet(t);

@@ -190,9 +190,14 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
     // The close-vertex collapse waits for a pass that split few edges.
     const double closeAfter = options.splitCollapseCloseAfter;
     const RemeshPassCounts* last = result.passes.empty() ? nullptr : &result.passes.back();
+    const bool closeWasOn = state.CollapseCloseOn;
     state.CollapseCloseOn = options.splitCollapseClose &&
       (last ? double(last->splits + last->surfaceSplits) < closeAfter * double(last->tets)
             : std::isinf(closeAfter));
+    // The "too close" refusals noted without the close-vertex collapse may
+    // be splits with it: asked again.
+    if (state.CollapseCloseOn && !closeWasOn)
+      state.SplitRefused.Clear();
     state.Counts = RemeshPassCounts();
     state.Counts.pass = pass;
     state.Counts.tetsAtStart = mesh.NumberOfTets();

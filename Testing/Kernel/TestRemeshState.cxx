@@ -1,6 +1,7 @@
 // The remesher's working state: renumbering between passes keeps the mesh,
 // its adjacency, the point kinds, the triangle index and the memos, and
 // drops the removed points.
+#include "AnalyticMetric.h"
 #include "Hilbert.h"
 #include "Interface.h"
 #include "KernelTestUtilities.h"
@@ -315,4 +316,41 @@ TEST(RemeshState, CheckTopologyPassesAValidMeshAndNamesTheFirstDefect)
   ASSERT_GE(frozen, 0);
   mesh.coords[3 * frozen + 1] += 1e-9;
   EXPECT_EQ(state.CheckTopology(), "the constrained faces changed");
+}
+
+// The collapse's link condition marks points with two stamps taken in turn
+// and needs the second above the first: a sweep during which the point
+// stamps wrap around must collapse what a sweep without the wrap does (before
+// the fix, a wrap between the two stamps refused valid collapses and left
+// marks above the stamp).
+TEST(RemeshState, ACollapseSweepAcrossTheStampWrapDoesWhatOneWithoutItDoes)
+{
+  TetMesh base = MakeCubeMesh(8);
+  const AnalyticMetricKind kind = AnalyticMetricKind::CubeLinear;
+  SetAnalyticMetric(base, kind, ComplexityScaleFactor(kind, 3000));
+  RemeshOptions adapt;
+  adapt.passes = 3;
+  ASSERT_TRUE(Remesh(base, adapt).ok);
+  SetAnalyticMetric(base, kind, 1.3 * ComplexityScaleFactor(kind, 3000)); // short edges to collapse
+  std::int64_t reference = -1;
+  for (std::uint32_t k = 0; k < 100; ++k)
+  {
+    TetMesh mesh = base;
+    RemeshOptions options;
+    RemeshState state(mesh, options);
+    state.Start();
+    if (k > 0)
+      state.PointStamp = 0xFFFFFFFFu - k; // wraps at the k-th stamp of the sweep
+    const std::int64_t collapses = CollapseShortEdges(state);
+    if (k == 0)
+    {
+      reference = collapses;
+      ASSERT_GT(reference, 0);
+      continue;
+    }
+    ASSERT_EQ(collapses, reference) << "wrap at stamp " << k;
+    for (const std::uint32_t mark : state.PointMark)
+      ASSERT_LE(mark, state.PointStamp) << "wrap at stamp " << k;
+    ASSERT_EQ(state.CheckTopology(), "") << "wrap at stamp " << k;
+  }
 }
