@@ -130,7 +130,12 @@ bool vtkCavityRemeshFilter::AdaptPiece(vtkInformationVector** inputVector,
   convert.requirePositiveTets = true;
   if (!vtkParaAdaptMeshConverter::ToTetMesh(input, metric, convert, mesh, error))
   {
-    vtkErrorMacro(<< error);
+    // Under MPI the ids are of this rank's piece (global ids are named too
+    // where the input has them): say which rank.
+    if (ranks > 1)
+      vtkErrorMacro(<< "rank " << this->Controller->GetLocalProcessId() << ": " << error);
+    else
+      vtkErrorMacro(<< error);
     return false;
   }
   if (mesh.pointGlobalIds.empty())

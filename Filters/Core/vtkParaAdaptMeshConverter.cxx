@@ -56,6 +56,27 @@ private:
   vtkAOSDataArrayTemplate<long>* Long;
 };
 
+/// "point p", with its global id when the input has them (under MPI p is
+/// the index in this rank's piece, which the user cannot find).
+std::string PointName(vtkUnstructuredGrid* input, vtkIdType p)
+{
+  std::string name = "point " + std::to_string(p);
+  if (vtkDataArray* ids = input->GetPointData()->GetGlobalIds())
+    if (p < ids->GetNumberOfTuples())
+      name += " (global id " + std::to_string(GlobalIdReader(ids)(p)) + ")";
+  return name;
+}
+
+/// "cell c", with its global id when the input has them.
+std::string CellName(vtkUnstructuredGrid* input, vtkIdType c)
+{
+  std::string name = "cell " + std::to_string(c);
+  if (vtkDataArray* ids = input->GetCellData()->GetGlobalIds())
+    if (c < ids->GetNumberOfTuples())
+      name += " (global id " + std::to_string(GlobalIdReader(ids)(c)) + ")";
+  return name;
+}
+
 bool ReadPoints(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error)
 {
   const vtkIdType n = input->GetNumberOfPoints();
@@ -76,7 +97,7 @@ bool ReadPoints(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error)
     {
       if (!std::isfinite(mesh.coords[3 * p + k]))
       {
-        error = "point " + std::to_string(p) + " has a non-finite coordinate";
+        error = PointName(input, p) + " has a non-finite coordinate";
         return false;
       }
     }
@@ -125,9 +146,10 @@ const char* CellTypeName(int type)
 /// size its type does not have), then the first naming a point that does not
 /// exist. The cell ids are appended to `cellOfTet` and `cellOfTriangle`.
 template <typename Id>
-bool CopyCells(const Id* offsets, const Id* connectivity, const unsigned char* types,
-  vtkIdType cellCount, vtkIdType numberOfPoints, vtkDataArray* refs, TetMesh& mesh,
-  std::string& error, std::vector<long long>* cellOfTet, std::vector<long long>* cellOfTriangle)
+bool CopyCells(vtkUnstructuredGrid* input, const Id* offsets, const Id* connectivity,
+  const unsigned char* types, vtkIdType cellCount, vtkIdType numberOfPoints, vtkDataArray* refs,
+  TetMesh& mesh, std::string& error, std::vector<long long>* cellOfTet,
+  std::vector<long long>* cellOfTriangle)
 {
   size_t tets = 0;
   for (vtkIdType c = 0; c < cellCount; ++c)
@@ -136,7 +158,7 @@ bool CopyCells(const Id* offsets, const Id* connectivity, const unsigned char* t
     if (type != VTK_TETRA && type != VTK_TRIANGLE)
     {
       std::ostringstream s;
-      s << "cell " << c << " is a " << CellTypeName(type) << " (VTK type " << type
+      s << CellName(input, c) << " is a " << CellTypeName(type) << " (VTK type " << type
         << "): only tetrahedra (VTK_TETRA) and triangles (VTK_TRIANGLE) are accepted";
       error = s.str();
       return false;
@@ -144,7 +166,7 @@ bool CopyCells(const Id* offsets, const Id* connectivity, const unsigned char* t
     const Id size = offsets[c + 1] - offsets[c];
     if (size != (type == VTK_TETRA ? 4 : 3))
     {
-      error = "cell " + std::to_string(c) + " has " + std::to_string(size) +
+      error = CellName(input, c) + " has " + std::to_string(size) +
         " points, not as many as its type";
       return false;
     }
@@ -155,7 +177,7 @@ bool CopyCells(const Id* offsets, const Id* connectivity, const unsigned char* t
     if (connectivity[i] < 0 || connectivity[i] >= numberOfPoints)
     {
       const vtkIdType c = std::upper_bound(offsets, offsets + cellCount + 1, i) - offsets - 1;
-      error = "cell " + std::to_string(c) + " refers to point " +
+      error = CellName(input, c) + " refers to point " +
         std::to_string(connectivity[i]) + ", which does not exist";
       return false;
     }
@@ -232,16 +254,16 @@ bool ReadCells(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error,
   }
   if (cells->IsStorage64Bit())
   {
-    return CopyCells(cells->GetOffsetsArray64()->GetPointer(0),
+    return CopyCells(input, cells->GetOffsetsArray64()->GetPointer(0),
       cells->GetConnectivityArray64()->GetPointer(0), types->GetPointer(0), cellCount,
       input->GetNumberOfPoints(), refs, mesh, error, cellOfTet, cellOfTriangle);
   }
-  return CopyCells(cells->GetOffsetsArray32()->GetPointer(0),
+  return CopyCells(input, cells->GetOffsetsArray32()->GetPointer(0),
     cells->GetConnectivityArray32()->GetPointer(0), types->GetPointer(0), cellCount,
     input->GetNumberOfPoints(), refs, mesh, error, cellOfTet, cellOfTriangle);
 }
 
-bool CheckPositiveTets(const TetMesh& mesh, std::string& error)
+bool CheckPositiveTets(vtkUnstructuredGrid* input, const TetMesh& mesh, std::string& error)
 {
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {
@@ -249,7 +271,15 @@ bool CheckPositiveTets(const TetMesh& mesh, std::string& error)
     if (paraadapt::Orient3d(mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]),
           mesh.PointPtr(v[3])) <= 0)
     {
-      error = "tetrahedron " + std::to_string(t) + " is inverted or flat (non-positive volume)";
+      // The input's cell id: triangles may come before and between the tets.
+      vtkIdType cell = -1;
+      for (Index seen = -1; seen < t;)
+      {
+        ++cell;
+        seen += input->GetCellType(cell) == VTK_TETRA;
+      }
+      error = CellName(input, cell) + " (tetrahedron " + std::to_string(t) +
+        ") is inverted or flat (non-positive volume)";
       return false;
     }
   }
@@ -257,9 +287,12 @@ bool CheckPositiveTets(const TetMesh& mesh, std::string& error)
 }
 } // namespace
 
-bool vtkParaAdaptMeshConverter::ConvertMetric(
-  vtkDataArray* metric, std::vector<double>& out, std::string& error)
+bool vtkParaAdaptMeshConverter::ConvertMetric(vtkDataArray* metric, std::vector<double>& out,
+  std::string& error, vtkUnstructuredGrid* namingInput)
 {
+  const auto pointName = [namingInput](vtkIdType p) {
+    return namingInput ? PointName(namingInput, p) : "point " + std::to_string(p);
+  };
   const int nc = metric->GetNumberOfComponents();
   if (nc != 1 && nc != 6 && nc != 9)
   {
@@ -279,7 +312,7 @@ bool vtkParaAdaptMeshConverter::ConvertMetric(
     {
       if (!(tuple[0] > 0) || !std::isfinite(tuple[0]))
       {
-        error = "metric size at point " + std::to_string(p) + " is not a positive finite number";
+        error = "metric size at " + pointName(p) + " is not a positive finite number";
         return false;
       }
       m = paraadapt::IsotropicMetric(tuple[0]);
@@ -294,7 +327,7 @@ bool vtkParaAdaptMeshConverter::ConvertMetric(
     }
     if (!paraadapt::IsSymmetricPositiveDefinite(m))
     {
-      error = "metric at point " + std::to_string(p) +
+      error = "metric at " + pointName(p) +
         " is not symmetric positive definite (a zero, negative, NaN or infinite eigenvalue)";
       return false;
     }
@@ -321,12 +354,12 @@ bool vtkParaAdaptMeshConverter::ToTetMesh(vtkUnstructuredGrid* input, vtkDataArr
         " tuples for " + std::to_string(input->GetNumberOfPoints()) + " points";
       return false;
     }
-    if (!ConvertMetric(metric, mesh.metric, error))
+    if (!ConvertMetric(metric, mesh.metric, error, input))
     {
       return false;
     }
   }
-  if (options.requirePositiveTets && !CheckPositiveTets(mesh, error))
+  if (options.requirePositiveTets && !CheckPositiveTets(input, mesh, error))
   {
     return false;
   }

@@ -62,7 +62,8 @@ public:
     const std::vector<long long>& cellOfTet, paraadapt::TetMesh& mesh);
 
   /// Reads a metric array (1, 6 or 9 components) into 6 doubles per point.
-  static bool ConvertMetric(vtkDataArray* metric, std::vector<double>& out, std::string& error);
+  static bool ConvertMetric(vtkDataArray* metric, std::vector<double>& out, std::string& error,
+    vtkUnstructuredGrid* namingInput = nullptr);
 
   /**
    * Builds `output` from `mesh`: points, tets then triangles (live ones only),

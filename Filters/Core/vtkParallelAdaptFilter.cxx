@@ -403,6 +403,10 @@ int vtkParallelAdaptFilter::RequestData(
   }
 
   // ---- input checks on the input as given (ids are the user's) ----
+  // Under MPI the ids are of this rank's piece (global ids are named too
+  // where the input has them): say which rank.
+  const std::string badInput =
+    ranks > 1 ? "bad input on rank " + std::to_string(rank) + ": " : std::string("bad input: ");
   vtkDataArray* metric = this->GetInputArrayToProcess(0, inputVector);
   vtkSmartPointer<vtkUnstructuredGrid> source = input;
   {
@@ -415,12 +419,12 @@ int vtkParallelAdaptFilter::RequestData(
               "9-component point array";
     else if (input->GetNumberOfCells() > 0 &&
       !vtkParaAdaptMeshConverter::ToTetMesh(input, metric, convert, check, error))
-      error = "bad input: " + error;
+      error = badInput + error;
     else if (input->GetNumberOfCells() > 0)
     {
       const std::string invalid = paraadapt::ValidateRemeshInput(check);
       if (!invalid.empty())
-        error = "bad input: " + invalid;
+        error = badInput + invalid;
     }
   }
   if (AnyRank(!error.empty(), c))

@@ -7,6 +7,7 @@
 #include "Work.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <new>
@@ -115,6 +116,29 @@ std::string ValidateRemeshInput(TetMesh& mesh)
   const Index over = mesh.BuildAdjacency();
   if (over > 0)
   {
+    // Name the first such face: BuildAdjacency leaves all its tets unmatched
+    // there, so among the faces without a neighbour it comes three times.
+    std::vector<std::pair<std::array<Index, 3>, Index>> open;
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+      for (int f = 0; mesh.IsTetAlive(t) && f < 4; ++f)
+        if (mesh.tetNeighbors[4 * t + f] == InvalidIndex)
+        {
+          const Index* v = mesh.Tet(t);
+          std::array<Index, 3> face{ v[TetMesh::FaceVertex(f, 0)], v[TetMesh::FaceVertex(f, 1)],
+            v[TetMesh::FaceVertex(f, 2)] };
+          std::sort(face.begin(), face.end());
+          open.emplace_back(face, t);
+        }
+    std::sort(open.begin(), open.end());
+    for (std::size_t i = 0; i + 2 < open.size(); ++i)
+      if (open[i].first == open[i + 2].first)
+      {
+        const auto& face = open[i].first;
+        error << over << " faces are shared by more than two tets; the first, points " << face[0]
+              << ", " << face[1] << ", " << face[2] << ", by tets " << open[i].second << ", "
+              << open[i + 1].second << " and " << open[i + 2].second;
+        return error.str();
+      }
     error << over << " faces are shared by more than two tets";
     return error.str();
   }

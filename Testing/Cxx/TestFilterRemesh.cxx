@@ -5,8 +5,11 @@
 #include "vtkCavityRemeshFilter.h"
 #include "vtkMetricConformityFilter.h"
 
+#include <vtkCellData.h>
+#include <vtkCellType.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkStringArray.h>
@@ -120,6 +123,34 @@ TEST(CavityRemesh, InvertedTetNamesTheCell)
   grid->ReplaceCell(2, 4, swapped);
   vtkSmartPointer<vtkUnstructuredGrid> out;
   const std::string errors = Remesh(grid, out);
-  EXPECT_NE(errors.find("tetrahedron 2 is inverted"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("cell 2 (tetrahedron 2) is inverted"), std::string::npos) << errors;
+  EXPECT_EQ(out->GetNumberOfCells(), 0);
+
+  // The same cells with the triangles first, and global cell ids: the error
+  // names the input's cell and its global id, not the tet's rank among tets.
+  vtkNew<vtkUnstructuredGrid> reordered;
+  reordered->SetPoints(grid->GetPoints());
+  reordered->GetPointData()->ShallowCopy(grid->GetPointData());
+  vtkIdType triangles = 0;
+  for (const int type : { VTK_TRIANGLE, VTK_TETRA })
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+      if (grid->GetCellType(c) == type)
+      {
+        grid->GetCellPoints(c, n, ids);
+        reordered->InsertNextCell(type, n, ids);
+        triangles += type == VTK_TRIANGLE;
+      }
+  ASSERT_GT(triangles, 0);
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetNumberOfTuples(reordered->GetNumberOfCells());
+  for (vtkIdType c = 0; c < reordered->GetNumberOfCells(); ++c)
+    cellIds->SetValue(c, 1000 + c);
+  reordered->GetCellData()->SetGlobalIds(cellIds);
+  const std::string again = Remesh(reordered, out);
+  const std::string cell = std::to_string(triangles + 2);
+  EXPECT_NE(again.find("cell " + cell + " (global id " + std::to_string(1000 + triangles + 2) +
+              ") (tetrahedron 2) is inverted"),
+    std::string::npos)
+    << again;
   EXPECT_EQ(out->GetNumberOfCells(), 0);
 }

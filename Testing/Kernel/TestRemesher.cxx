@@ -230,6 +230,17 @@ TEST(Remesher, BadInputIsRefusedAndTheMeshIsUntouched)
   result = Remesh(mesh);
   EXPECT_FALSE(result.ok);
   EXPECT_NE(result.error.find("tet 3"), std::string::npos) << result.error;
+
+  // A tet given twice: its faces are each shared by three tets, and the
+  // error names the first such face and its tets.
+  std::swap(mesh.tetVertices[4 * 3], mesh.tetVertices[4 * 3 + 1]);
+  const Index* first = mesh.Tet(0);
+  const Index copy = mesh.AddTet(first[0], first[1], first[2], first[3]);
+  result = Remesh(mesh);
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.error.find("shared by more than two tets; the first"), std::string::npos)
+    << result.error;
+  EXPECT_NE(result.error.find(" and " + std::to_string(copy)), std::string::npos) << result.error;
 }
 
 TEST(Remesher, AbortLeavesAValidMesh)
