@@ -56,25 +56,25 @@ private:
   vtkAOSDataArrayTemplate<long>* Long;
 };
 
-/// "point p", with its global id when the input has them (under MPI p is
-/// the index in this rank's piece, which the user cannot find).
-std::string PointName(vtkUnstructuredGrid* input, vtkIdType p)
+/// "point p" or "cell c" (`what` and `i`), with its global id when the input
+/// has them (`ids`): under MPI `i` is the index in this rank's piece, which the
+/// user cannot find.
+std::string NameWithGlobalId(const char* what, vtkDataArray* ids, vtkIdType i)
 {
-  std::string name = "point " + std::to_string(p);
-  if (vtkDataArray* ids = input->GetPointData()->GetGlobalIds())
-    if (p < ids->GetNumberOfTuples())
-      name += " (global id " + std::to_string(GlobalIdReader(ids)(p)) + ")";
+  std::string name = std::string(what) + " " + std::to_string(i);
+  if (ids && i < ids->GetNumberOfTuples())
+    name += " (global id " + std::to_string(GlobalIdReader(ids)(i)) + ")";
   return name;
 }
 
-/// "cell c", with its global id when the input has them.
+std::string PointName(vtkUnstructuredGrid* input, vtkIdType p)
+{
+  return NameWithGlobalId("point", input->GetPointData()->GetGlobalIds(), p);
+}
+
 std::string CellName(vtkUnstructuredGrid* input, vtkIdType c)
 {
-  std::string name = "cell " + std::to_string(c);
-  if (vtkDataArray* ids = input->GetCellData()->GetGlobalIds())
-    if (c < ids->GetNumberOfTuples())
-      name += " (global id " + std::to_string(GlobalIdReader(ids)(c)) + ")";
-  return name;
+  return NameWithGlobalId("cell", input->GetCellData()->GetGlobalIds(), c);
 }
 
 bool ReadPoints(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error)
