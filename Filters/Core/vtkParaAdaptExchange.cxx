@@ -91,11 +91,29 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkParaAdaptExchange::WithGlobalIds(
   {
     return grid;
   }
+  // The ids a user gave are kept where every rank has them: only the missing
+  // kind comes from vtkGenerateGlobalIds, which makes both.
+  const bool pointIdsEverywhere = !AnyRank(
+    grid->GetNumberOfPoints() > 0 && !grid->GetPointData()->GetGlobalIds(), controller);
+  const bool cellIdsEverywhere =
+    !AnyRank(grid->GetNumberOfCells() > 0 && !grid->GetCellData()->GetGlobalIds(), controller);
   vtkNew<vtkGenerateGlobalIds> ids;
   ids->SetController(controller);
   ids->SetInputData(grid);
   ids->Update();
-  return vtkUnstructuredGrid::SafeDownCast(ids->GetOutputDataObject(0));
+  vtkSmartPointer<vtkUnstructuredGrid> out =
+    vtkUnstructuredGrid::SafeDownCast(ids->GetOutputDataObject(0));
+  if (out && pointIdsEverywhere && grid->GetPointData()->GetGlobalIds() &&
+    out->GetNumberOfPoints() == grid->GetNumberOfPoints())
+  {
+    out->GetPointData()->SetGlobalIds(grid->GetPointData()->GetGlobalIds());
+  }
+  if (out && cellIdsEverywhere && grid->GetCellData()->GetGlobalIds() &&
+    out->GetNumberOfCells() == grid->GetNumberOfCells())
+  {
+    out->GetCellData()->SetGlobalIds(grid->GetCellData()->GetGlobalIds());
+  }
+  return out;
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> vtkParaAdaptExchange::MoveCells(vtkUnstructuredGrid* grid,

@@ -94,6 +94,39 @@ if compare:
         failures.append("the Hilbert partition depends on the number of ranks")
 else:
     json.dump(digest, open(digest_file, "w"))
+# Last (a ProgrammableFilter puts numpy's sum in this namespace): a user's
+# own point ids (and no cell ids) survive the partition on any number of
+# ranks; only the missing cell ids are made. The user's ids here: VTK's,
+# renumbered by 3 i + 5.
+with_ids = ProgrammableFilter(Input=GenerateGlobalIds(Input=work), Script="""
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+from vtkmodules.vtkCommonCore import vtkIdTypeArray
+old = out.GetPointData().GetGlobalIds()
+ids = vtkIdTypeArray()
+ids.SetName("user_ids")
+ids.SetNumberOfTuples(out.GetNumberOfPoints())
+for i in range(out.GetNumberOfPoints()):
+    ids.SetValue(i, 3 * int(old.GetValue(i)) + 5)
+out.GetPointData().SetGlobalIds(ids)
+out.GetCellData().SetGlobalIds(None)
+""")
+given = {}
+for r in range(ranks):
+    piece = servermanager.Fetch(with_ids, r)
+    for i in range(piece.GetNumberOfPoints()):
+        given[piece.GetPoint(i)] = piece.GetPointData().GetGlobalIds().GetValue(i)
+kept = MeshPartition(Input=with_ids, Method="Hilbert", NumberOfParts=parts, Work=["CELLS", "work"])
+kept.UpdatePipeline()
+for r in range(ranks):
+    piece = servermanager.Fetch(kept, r)
+    ids = piece.GetPointData().GetGlobalIds()
+    if ids is None or piece.GetNumberOfPoints() == 0:
+        failures.append("rank %d: the partition lost the user's point ids" % r)
+        continue
+    wrong = [i for i in range(piece.GetNumberOfPoints()) if ids.GetValue(i) != given.get(piece.GetPoint(i))]
+    if wrong:
+        failures.append("rank %d: %d points lost the user's global ids" % (r, len(wrong)))
 if failures:
     pa.die("; ".join(failures))
 print("partition checks passed")
