@@ -329,9 +329,21 @@ int vtkInterfaceExtractionFilter::RequestData(
   options.deriveBoundaryTriangles = false;
   vtkDataArray* metric =
     source->GetPointData()->GetArray(vtkParaAdaptMeshConverter::MetricArrayName());
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  const std::string named = selection && selection->Has(vtkDataObject::FIELD_NAME())
+    ? selection->Get(vtkDataObject::FIELD_NAME())
+    : "";
   if (!partition && source->GetNumberOfCells() > 0)
   {
-    error = "no partition cell array (run MeshPartition first)";
+    error = "no partition cell array" +
+      (named.empty() || named == "None" ? std::string() : " '" + named + "'") +
+      " (run MeshPartition first)";
+  }
+  else if (partition && partition->GetNumberOfTuples() != source->GetNumberOfCells())
+  {
+    error = std::string("the partition array '") + (partition->GetName() ? partition->GetName() : "") +
+      "' has " + std::to_string(partition->GetNumberOfTuples()) + " values for " +
+      std::to_string(source->GetNumberOfCells()) + " cells: it must be a cell array";
   }
   else
   {

@@ -69,13 +69,19 @@ struct Collective
 };
 
 /// Work per tet slot from the cell array (or 1), checked; "" or an error naming the cell.
-std::string ReadWork(vtkDataArray* array, const TetMesh& mesh,
+std::string ReadWork(vtkDataArray* array, vtkIdType cells, const TetMesh& mesh,
   const std::vector<long long>& cellOfTet, std::vector<double>& work)
 {
   work.assign(mesh.TetCapacity(), 1.0);
   if (!array)
   {
     return "";
+  }
+  if (array->GetNumberOfTuples() != cells)
+  {
+    return std::string("the work array '") + (array->GetName() ? array->GetName() : "") +
+      "' has " + std::to_string(array->GetNumberOfTuples()) + " values for " +
+      std::to_string(cells) + " cells: it must be a cell array";
   }
   for (size_t t = 0; t < cellOfTet.size(); ++t)
   {
@@ -216,7 +222,19 @@ int vtkMeshPartitionFilter::RequestData(
   if (vtkParaAdaptMeshConverter::ToTetMesh(
         source, nullptr, options, mesh, error, &cellOfTet, &cellOfTriangle))
   {
-    error = ReadWork(this->GetInputArrayToProcess(0, source), mesh, cellOfTet, work);
+    vtkDataArray* workArray = this->GetInputArrayToProcess(0, source);
+    // A name other than the default that the input does not have is a
+    // mistake to report, not a reason to count every tet 1 ("None" is what
+    // ParaView's proxies set when the input has no cell array to offer).
+    vtkInformation* selection = this->GetInputArrayInformation(0);
+    const std::string named = selection && selection->Has(vtkDataObject::FIELD_NAME())
+      ? selection->Get(vtkDataObject::FIELD_NAME())
+      : "";
+    if (!workArray && !named.empty() && named != "work" && named != "None" &&
+      source->GetNumberOfCells() > 0)
+      error = "no cell array '" + named + "' for the work";
+    else
+      error = ReadWork(workArray, source->GetNumberOfCells(), mesh, cellOfTet, work);
   }
   if (all.Any(!error.empty()))
   {

@@ -683,3 +683,57 @@ TEST(PartitionBadInput, ErrorAfterASuccessEmptiesTheOutputs)
     EXPECT_EQ(cellsOf(1), 0);
   }
 }
+
+// A work or partition array named but absent is an error naming it (only
+// the default `work` falls back to unit work), and one that is not a cell
+// array (a point array chosen by mistake) is an error, not a read of
+// point values by cell ids.
+TEST(PartitionBadInput, NamedArraysMustBeThereAndBeCellArrays)
+{
+  auto grid = MakeCube(2);
+  AddCellArray<vtkDoubleArray>(grid, "work", 1.0);
+  Partition missing(grid, 4, "foo");
+  EXPECT_TRUE(Contains(missing.errors, "no cell array 'foo' for the work")) << missing.errors;
+  EXPECT_EQ(missing.Output()->GetNumberOfCells(), 0);
+
+  vtkNew<vtkDoubleArray> pointWork;
+  pointWork->SetName("pointwork");
+  pointWork->SetNumberOfTuples(grid->GetNumberOfPoints());
+  pointWork->Fill(1.0);
+  grid->GetPointData()->AddArray(pointWork);
+  vtkNew<vtkMeshPartitionFilter> onPoints;
+  onPoints->SetController(nullptr);
+  onPoints->SetInputData(grid);
+  onPoints->SetNumberOfParts(4);
+  onPoints->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "pointwork");
+  MessageCapture capture(onPoints);
+  onPoints->Update();
+  EXPECT_TRUE(Contains(capture.Errors(), "the work array 'pointwork' has " +
+                std::to_string(grid->GetNumberOfPoints()) + " values for " +
+                std::to_string(grid->GetNumberOfCells()) + " cells"))
+    << capture.Errors();
+  EXPECT_EQ(onPoints->GetOutput()->GetNumberOfCells(), 0);
+
+  auto parted = MakeCube(2);
+  AddCellArray<vtkIntArray>(parted, "partition", 0);
+  vtkNew<vtkIntArray> pointParts;
+  pointParts->SetName("pointparts");
+  pointParts->SetNumberOfTuples(parted->GetNumberOfPoints());
+  pointParts->Fill(0);
+  parted->GetPointData()->AddArray(pointParts);
+  for (const int association :
+    { vtkDataObject::FIELD_ASSOCIATION_CELLS, vtkDataObject::FIELD_ASSOCIATION_POINTS })
+  {
+    vtkNew<vtkInterfaceExtractionFilter> x;
+    x->SetController(nullptr);
+    x->SetInputData(parted);
+    const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+    x->SetInputArrayToProcess(0, 0, 0, association, cells ? "nosuch" : "pointparts");
+    MessageCapture xc(x);
+    x->Update();
+    EXPECT_TRUE(Contains(xc.Errors(),
+      cells ? "no partition cell array 'nosuch'" : "the partition array 'pointparts' has"))
+      << xc.Errors();
+    EXPECT_EQ(vtkUnstructuredGrid::SafeDownCast(x->GetOutputDataObject(0))->GetNumberOfCells(), 0);
+  }
+}
