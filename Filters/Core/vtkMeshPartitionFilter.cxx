@@ -123,31 +123,50 @@ bool PartitionPieceByFront(const TetMesh& mesh, const std::vector<double>& work,
 {
   connected = true;
   const int rank = all.controller ? all.controller->GetLocalProcessId() : 0;
-  std::vector<double> mine(all.ranks, 0.0), works(all.ranks, 0.0);
+  // Each rank's work and tets: its share of the parts follows its work, but
+  // a rank holding tets gets at least one part and never more parts than
+  // tets (a rank of few heavy tets, or of very little work, is still valid
+  // input). Largest deficit first, ties to the lower rank: with every share
+  // between 1 and the tet count this is the largest-remainder rounding.
+  std::vector<double> mine(2 * all.ranks, 0.0), sums(2 * all.ranks, 0.0);
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {
     mine[rank] += work[t];
   }
-  works = mine;
+  mine[all.ranks + rank] = mesh.NumberOfTets();
+  sums = mine;
   if (all.ranks > 1)
   {
-    all.controller->AllReduce(mine.data(), works.data(), all.ranks, vtkCommunicator::SUM_OP);
+    all.controller->AllReduce(mine.data(), sums.data(), 2 * all.ranks, vtkCommunicator::SUM_OP);
   }
-  const double total = std::accumulate(works.begin(), works.end(), 0.0);
+  const double total = std::accumulate(sums.begin(), sums.begin() + all.ranks, 0.0);
+  const double allTets = std::accumulate(sums.begin() + all.ranks, sums.end(), 0.0);
   std::vector<int> share(all.ranks, 0);
-  std::vector<std::pair<double, int>> remainders;
+  std::vector<double> target(all.ranks, 0.0);
   int given = 0;
   for (int r = 0; r < all.ranks; ++r)
   {
-    const double exact = total > 0 ? parts * works[r] / total : double(parts) / all.ranks;
-    share[r] = static_cast<int>(std::floor(exact));
+    const double tets = sums[all.ranks + r];
+    target[r] = total > 0 ? parts * sums[r] / total : allTets > 0 ? parts * tets / allTets : 0.0;
+    share[r] = tets > 0 ? 1 : 0;
     given += share[r];
-    remainders.emplace_back(-(exact - share[r]), r);
   }
-  std::sort(remainders.begin(), remainders.end());
-  for (int k = 0; k < parts - given; ++k)
+  for (; given < parts; ++given)
   {
-    ++share[remainders[k % all.ranks].second];
+    int best = -1;
+    for (int r = 0; r < all.ranks; ++r)
+      if (share[r] < sums[all.ranks + r] &&
+        (best < 0 || target[r] - share[r] > target[best] - share[best]))
+        best = r;
+    if (best < 0)
+      break; // more parts than tets: PartitionTets below says so
+    ++share[best];
+  }
+  if (given > parts)
+  {
+    error = "NumberOfParts (" + std::to_string(parts) + ") is below the number of ranks holding tets (" +
+      std::to_string(given) + "): use fewer ranks or more parts";
+    return false;
   }
   const int first = std::accumulate(share.begin(), share.begin() + rank, 0);
   part.assign(mesh.TetCapacity(), -1);

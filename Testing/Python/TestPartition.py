@@ -127,6 +127,34 @@ for r in range(ranks):
     wrong = [i for i in range(piece.GetNumberOfPoints()) if ids.GetValue(i) != given.get(piece.GetPoint(i))]
     if wrong:
         failures.append("rank %d: %d points lost the user's global ids" % (r, len(wrong)))
+# BFS parts under MPI follow each rank's work, but a rank holding tets gets
+# at least one part and no more parts than tets: a work a million times
+# heavier near x = 1 is valid input on any number of ranks.
+skewed = ProgrammableFilter(Input=work, Script="""
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkFiltersCore import vtkCellCenters
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+centres = vtkCellCenters()
+centres.SetInputData(self.GetInput())
+centres.Update()
+w = vtkDoubleArray()
+w.SetName("skewed")
+w.SetNumberOfTuples(out.GetNumberOfCells())
+for c in range(out.GetNumberOfCells()):
+    w.SetValue(c, 1e6 if centres.GetOutput().GetPoint(c)[0] > 0.9 else 1.0)
+out.GetCellData().AddArray(w)
+""")
+heavy = MeshPartition(Input=skewed, Method="BFSRestart", NumberOfParts=parts, Work=["CELLS", "skewed"])
+heavy.UpdatePipeline()
+used = set()
+for r in range(ranks):
+    piece = servermanager.Fetch(heavy, r)
+    p = piece.GetCellData().GetArray("partition")
+    used |= set(int(p.GetValue(i)) for i in range(p.GetNumberOfTuples())) if p else set()
+print("BFSRestart on a skewed work: parts used %s" % sorted(used))
+if sorted(used) != list(range(parts)):
+    failures.append("BFSRestart on a skewed work used the parts %s, not all %d" % (sorted(used), parts))
 if failures:
     pa.die("; ".join(failures))
 print("partition checks passed")
