@@ -119,8 +119,9 @@ std::vector<paraadapt::OrderKey> HilbertOrderKeys(
 /// BFS orders on each rank's piece: parts shared out by work (largest remainder).
 bool PartitionPieceByFront(const TetMesh& mesh, const std::vector<double>& work, int parts,
   paraadapt::PartitionMethod method, const Collective& all, std::vector<int>& part, bool& connected,
-  std::string& error)
+  std::vector<long long>& componentsBefore, std::string& error)
 {
+  componentsBefore.assign(parts, 0);
   connected = true;
   const int rank = all.controller ? all.controller->GetLocalProcessId() : 0;
   // Each rank's work and tets: its share of the parts follows its work, but
@@ -188,6 +189,12 @@ bool PartitionPieceByFront(const TetMesh& mesh, const std::vector<double>& work,
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {
     part[t] = result.part[t] < 0 ? -1 : first + result.part[t];
+  }
+  // The components the cut made, before the kernel's correction (the
+  // distributed one after it sees only what that left).
+  for (std::size_t k = 0; k < result.componentsBefore.size() && first + k < componentsBefore.size(); ++k)
+  {
+    componentsBefore[first + k] = result.componentsBefore[k];
   }
   // The balancing after the correction keeps each part's components.
   connected = std::all_of(
@@ -288,6 +295,7 @@ int vtkMeshPartitionFilter::RequestData(
   const std::vector<std::int64_t> quantized = paraadapt::QuantizeWork(work, maxWork, tets);
   timer.Mark("work");
   std::vector<int> part;
+  std::vector<long long> frontBefore; // BFS methods: per part, components of the cut
   bool connected = false; // every part of this piece is connected already
   if (this->Method == HILBERT)
   {
@@ -306,7 +314,7 @@ int vtkMeshPartitionFilter::RequestData(
     const auto method = this->Method == BFS ? paraadapt::PartitionMethod::BFS
       : this->Method == BFS_RESTART_HILBERT ? paraadapt::PartitionMethod::BFSRestartHilbert
                                             : paraadapt::PartitionMethod::BFSRestart;
-    PartitionPieceByFront(mesh, work, parts, method, all, part, connected, error);
+    PartitionPieceByFront(mesh, work, parts, method, all, part, connected, frontBefore, error);
   }
   if (all.Any(!error.empty()))
   {
@@ -362,8 +370,15 @@ int vtkMeshPartitionFilter::RequestData(
     workArray->InsertNextValue(w);
   }
   output->GetFieldData()->AddArray(workArray);
-  AddFieldArray(output->GetFieldData(), "components_before",
-    std::vector<long long>(corrected.componentsBefore.begin(), corrected.componentsBefore.end()));
+  // Hilbert cuts are corrected by the distributed correction alone, which
+  // counts their components; a BFS cut was corrected on its rank first.
+  std::vector<long long> before(corrected.componentsBefore.begin(), corrected.componentsBefore.end());
+  if (this->Method != HILBERT && frontBefore.size() == before.size())
+  {
+    all.SumInPlace(frontBefore);
+    before = frontBefore;
+  }
+  AddFieldArray(output->GetFieldData(), "components_before", before);
   AddFieldArray(output->GetFieldData(), "components_after",
     std::vector<long long>(corrected.componentsAfter.begin(), corrected.componentsAfter.end()));
   AddFieldArray(output->GetFieldData(), "interface_faces", corrected.interfaceFaces);

@@ -59,6 +59,11 @@ for method in ("Hilbert", "BFS", "BFSRestart"):
         failures.append("%s: imbalance %.4f > %.2f" % (method, imbalance, limit))
     if any(a > b for a, b in zip(after, before)):
         failures.append("%s: the correction added components" % method)
+    # The restarted front leaves pockets in its last parts on this mesh (the
+    # paper's "except the last one(s)"): the count before the correction must
+    # be the cut's, not the corrected parts' ones.
+    if method == "BFSRestart" and sum(before) == parts:
+        failures.append("BFSRestart: components_before %s shows no pocket of the cut" % before)
     if method != "BFS" and ranks == 1 and max(after) != 1:
         failures.append("%s: a part has %d components" % (method, max(after)))
     if sum(faces) == 0 or sum(faces) % 2:
