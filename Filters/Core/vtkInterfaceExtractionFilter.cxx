@@ -363,7 +363,7 @@ int vtkInterfaceExtractionFilter::RequestData(
     if (!(value >= 0 && value <= VTK_INT_MAX && value == std::floor(value)))
     {
       std::ostringstream message;
-      message << "cell " << cellOfTet[t] << " has no part (partition " << value
+      message << vtkParaAdaptMeshConverter::CellName(source, cellOfTet[t]) << " has no part (partition " << value
               << "): parts are integers >= 0";
       error = message.str();
       break;
@@ -372,7 +372,9 @@ int vtkInterfaceExtractionFilter::RequestData(
   }
   if (Exchange::AnyRank(!error.empty(), c))
   {
-    vtkErrorMacro(<< (error.empty() ? std::string("another rank failed") : error));
+    vtkErrorMacro(<< (error.empty() ? std::string("another rank failed")
+                                    : Exchange::RanksOf(c) > 1 ? "rank " + std::to_string(Exchange::RankOf(c)) + ": " + error
+                                                               : error));
     return 0;
   }
   const std::vector<long long> tetIds =

@@ -69,9 +69,10 @@ struct Collective
 };
 
 /// Work per tet slot from the cell array (or 1), checked; "" or an error naming the cell.
-std::string ReadWork(vtkDataArray* array, vtkIdType cells, const TetMesh& mesh,
+std::string ReadWork(vtkDataArray* array, vtkUnstructuredGrid* input, const TetMesh& mesh,
   const std::vector<long long>& cellOfTet, std::vector<double>& work)
 {
+  const vtkIdType cells = input->GetNumberOfCells();
   work.assign(mesh.TetCapacity(), 1.0);
   if (!array)
   {
@@ -88,7 +89,7 @@ std::string ReadWork(vtkDataArray* array, vtkIdType cells, const TetMesh& mesh,
     const double w = array->GetComponent(cellOfTet[t], 0);
     if (!std::isfinite(w) || w < 0)
     {
-      return "work of cell " + std::to_string(cellOfTet[t]) + " is " + std::to_string(w) +
+      return "work of " + vtkParaAdaptMeshConverter::CellName(input, cellOfTet[t]) + " is " + std::to_string(w) +
         ": work must be finite and >= 0";
     }
     work[t] = w;
@@ -260,11 +261,13 @@ int vtkMeshPartitionFilter::RequestData(
       source->GetNumberOfCells() > 0)
       error = "no cell array '" + named + "' for the work";
     else
-      error = ReadWork(workArray, source->GetNumberOfCells(), mesh, cellOfTet, work);
+      error = ReadWork(workArray, source, mesh, cellOfTet, work);
   }
   if (all.Any(!error.empty()))
   {
-    vtkErrorMacro(<< (error.empty() ? std::string("another rank failed") : error));
+    vtkErrorMacro(<< (error.empty() ? std::string("another rank failed")
+                                    : all.ranks > 1 ? "rank " + std::to_string(all.controller->GetLocalProcessId()) + ": " + error
+                                                    : error));
     return 0;
   }
   tetIds = vtkParaAdaptMeshConverter::GlobalIdsOfTets(source, cellOfTet, mesh);
@@ -318,7 +321,9 @@ int vtkMeshPartitionFilter::RequestData(
   }
   if (all.Any(!error.empty()))
   {
-    vtkErrorMacro(<< (error.empty() ? std::string("another rank failed") : error));
+    vtkErrorMacro(<< (error.empty() ? std::string("another rank failed")
+                                    : all.ranks > 1 ? "rank " + std::to_string(all.controller->GetLocalProcessId()) + ": " + error
+                                                    : error));
     return 0;
   }
   timer.Mark("cut");

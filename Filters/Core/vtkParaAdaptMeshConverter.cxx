@@ -475,3 +475,8 @@ void vtkParaAdaptMeshConverter::FromTetMesh(const TetMesh& mesh, vtkUnstructured
     output->GetPointData()->SetGlobalIds(ids);
   }
 }
+
+std::string vtkParaAdaptMeshConverter::CellName(vtkUnstructuredGrid* input, vtkIdType c)
+{
+  return ::CellName(input, c);
+}

@@ -17,6 +17,7 @@
 #define vtkParaAdaptMeshConverter_h
 
 #include "ParaAdaptFiltersCoreModule.h" // for export macro
+#include "vtkType.h"                    // for vtkIdType
 
 #include <string>
 #include <vector>
@@ -52,6 +53,10 @@ public:
   static bool ToTetMesh(vtkUnstructuredGrid* input, vtkDataArray* metric, const Options& options,
     paraadapt::TetMesh& mesh, std::string& error, std::vector<long long>* cellOfTet = nullptr,
     std::vector<long long>* cellOfTriangle = nullptr);
+
+  /// "cell c" of `input` in an error message, with its global cell id when
+  /// the input has them (under MPI c is the index in this rank's piece).
+  static std::string CellName(vtkUnstructuredGrid* input, vtkIdType c);
 
   /**
    * Global ids for the parallel filters: the mesh's point global ids (its
