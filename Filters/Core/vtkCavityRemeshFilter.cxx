@@ -3,19 +3,26 @@
 #include "Interface.h"
 #include "Remesher.h"
 #include "TetMesh.h"
+#include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
 
+#include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataObject.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkExtractCells.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
+#include <vtkIdList.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkProbeFilter.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
@@ -51,8 +58,11 @@ void InterpolatePointArrays(vtkUnstructuredGrid* input, vtkUnstructuredGrid* out
   for (int i = 0; i < in->GetNumberOfArrays(); ++i)
   {
     vtkAbstractArray* a = in->GetAbstractArray(i);
+    // An input array named like the output's metric (another array chosen as
+    // the metric) would replace the adapted metric: it is not carried.
     if (a && a->GetName() && a != in->GetGlobalIds() &&
-      !(metricName && std::string(a->GetName()) == metricName))
+      !(metricName && std::string(a->GetName()) == metricName) &&
+      std::string(a->GetName()) != vtkParaAdaptMeshConverter::MetricArrayName())
       names.emplace_back(a->GetName());
   }
   if (names.empty())
@@ -74,15 +84,37 @@ void InterpolatePointArrays(vtkUnstructuredGrid* input, vtkUnstructuredGrid* out
 int vtkCavityRemeshFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* given = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  // Ghost cells belong to another rank's piece, which remeshes them: each
+  // rank adapts its own cells only. Points shared by pieces need one global
+  // id on every rank (new points are numbered after them), as in the other
+  // parallel filters.
+  vtkSmartPointer<vtkUnstructuredGrid> owned = given;
+  if (vtkUnsignedCharArray* ghosts = given->GetCellGhostArray())
+  {
+    vtkNew<vtkIdList> keep;
+    for (vtkIdType c = 0; c < given->GetNumberOfCells(); ++c)
+      if (!(ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL))
+        keep->InsertNextId(c);
+    vtkNew<vtkExtractCells> extract;
+    extract->SetInputData(given);
+    extract->SetCellList(keep);
+    extract->Update();
+    owned = vtkUnstructuredGrid::SafeDownCast(extract->GetOutput());
+    owned->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+    owned->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  }
+  vtkSmartPointer<vtkUnstructuredGrid> source =
+    vtkParaAdaptExchange::WithGlobalIds(owned, false, this->Controller);
+  vtkUnstructuredGrid* input = source;
   paraadapt::TetMesh mesh;
   paraadapt::RemeshResult result;
   // A rank without cells has nothing to adapt, but takes part in the
   // collective steps below.
   const bool empty = input->GetNumberOfCells() == 0;
-  bool ok = empty || this->AdaptPiece(inputVector, input, ranks, mesh, result);
+  bool ok = empty || this->AdaptPiece(input, ranks, mesh, result);
   if (ranks > 1)
   {
     // Every rank learns whether one failed, so none waits for it below.
@@ -101,7 +133,7 @@ int vtkCavityRemeshFilter::RequestData(
     return 1;
   }
   vtkParaAdaptMeshConverter::FromTetMesh(mesh, output);
-  InterpolatePointArrays(input, output, this->GetInputArrayToProcess(0, inputVector)->GetName());
+  InterpolatePointArrays(input, output, this->GetInputArrayToProcess(0, input)->GetName());
   vtkNew<vtkStringArray> report;
   report->SetName("remesh report");
   for (const auto& pass : result.passes)
@@ -115,10 +147,10 @@ int vtkCavityRemeshFilter::RequestData(
   return 1;
 }
 
-bool vtkCavityRemeshFilter::AdaptPiece(vtkInformationVector** inputVector,
+bool vtkCavityRemeshFilter::AdaptPiece(
   vtkUnstructuredGrid* input, int ranks, paraadapt::TetMesh& mesh, paraadapt::RemeshResult& result)
 {
-  vtkDataArray* metric = this->GetInputArrayToProcess(0, inputVector);
+  vtkDataArray* metric = this->GetInputArrayToProcess(0, input);
   if (!metric)
   {
     vtkErrorMacro("no metric point array: set the input array to a 1-, 6- or 9-component point array");

@@ -94,8 +94,8 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// Converts, freezes the piece's cut faces and remeshes; false on bad input.
-  bool AdaptPiece(vtkInformationVector** inputVector, vtkUnstructuredGrid* input, int ranks,
-    paraadapt::TetMesh& mesh, paraadapt::RemeshResult& result);
+  bool AdaptPiece(vtkUnstructuredGrid* input, int ranks, paraadapt::TetMesh& mesh,
+    paraadapt::RemeshResult& result);
   /// Unique global ids for the new points, over all ranks.
   void NumberNewPoints(paraadapt::TetMesh& mesh);
 

@@ -20,7 +20,12 @@ min_unit = float(min_unit)
 pa.load_plugin(plugin, globals())
 rank, ranks = pa.rank_info()
 
-mesh = pa.distribute(OpenDataFile(mesh_file))
+# Without point global ids (the reader gives them): on several ranks the
+# filter must make ids that agree where pieces meet.
+no_ids = ProgrammableFilter(Input=OpenDataFile(mesh_file), OutputDataSetType="vtkUnstructuredGrid",
+                            Script="o = self.GetOutput(); o.ShallowCopy(self.GetInput()); "
+                                   "o.GetPointData().SetGlobalIds(None)")
+mesh = pa.distribute(no_ids)
 cells_in = None
 for adaptation in (1, 2):
     metric = AnalyticMetric(Input=mesh, MetricName=metric_name, Complexity=complexity)
@@ -58,4 +63,42 @@ for r in range(ranks):
     if rank == 0:
         print("rank %d piece: %d cells; %s" % (r, piece.GetNumberOfCells(),
                                                lines.GetValue(lines.GetNumberOfValues() - 1)))
+# The pieces' point ids: a point that two ranks hold has one id on both, and
+# one id names one point (the input had none: the filter makes them).
+where = {}
+for r in range(ranks):
+    piece = servermanager.Fetch(mesh, r)
+    ids = piece.GetPointData().GetGlobalIds()
+    if ids is None:
+        pa.die("rank %d: the remeshed piece has no point global ids" % r)
+    for i in range(piece.GetNumberOfPoints()):
+        where.setdefault(int(ids.GetValue(i)), set()).add(piece.GetPoint(i))
+clashes = [g for g, points in where.items() if len(points) > 1]
+if clashes:
+    pa.die("%d global ids name different points on different ranks (e.g. %d)" % (len(clashes), clashes[0]))
+
+# Ghost cells in the input are another rank's to remesh: the pieces still
+# tile the cube once.
+if ranks > 1:
+    ghosted = GhostCellsGenerator(Input=AnalyticMetric(Input=pa.distribute(OpenDataFile(mesh_file)),
+                                                       MetricName=metric_name, Complexity=complexity))
+    once = CavityRemesh(Input=ghosted, Metric=["POINTS", "metric"])
+    once.UpdatePipeline()
+    volume = 0.0
+    for r in range(ranks):
+        piece = servermanager.Fetch(once, r)
+        if piece.GetCellGhostArray() is not None:
+            pa.die("rank %d: the remeshed piece still has ghost cells" % r)
+        for c in range(piece.GetNumberOfCells()):
+            if piece.GetCellType(c) == 10:
+                cell = piece.GetCell(c)
+                p = [cell.GetPoints().GetPoint(k) for k in range(4)]
+                a = [p[1][k] - p[0][k] for k in range(3)]
+                b = [p[2][k] - p[0][k] for k in range(3)]
+                d = [p[3][k] - p[0][k] for k in range(3)]
+                volume += (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0])
+                           + a[2] * (b[0] * d[1] - b[1] * d[0])) / 6.0
+    print("remeshed with ghost cells in the input: total volume %.12f" % volume)
+    if abs(volume - 1.0) > 1e-9:
+        pa.die("with ghost cells in the input the pieces cover a volume of %.6f, not 1" % volume)
 print("cavity remesh checked")
