@@ -7,6 +7,7 @@
 
 #include <vtkCellData.h>
 #include <vtkCellType.h>
+#include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -153,4 +154,34 @@ TEST(CavityRemesh, InvertedTetNamesTheCell)
     std::string::npos)
     << again;
   EXPECT_EQ(out->GetNumberOfCells(), 0);
+}
+
+// Another array chosen as the metric while the input also has a point array
+// named `metric`: the output's `metric` is the adapted one (the remesher's),
+// not the input's array carried over it.
+TEST(CavityRemesh, AnInputArrayNamedMetricDoesNotReplaceTheAdaptedOne)
+{
+  auto grid = MakeCube(2);
+  vtkDataArray* original = grid->GetPointData()->GetArray("metric");
+  vtkNew<vtkDoubleArray> chosen;
+  chosen->DeepCopy(original);
+  chosen->SetName("M2");
+  for (vtkIdType i = 0; i < chosen->GetNumberOfTuples(); ++i)
+    for (int c = 0; c < 6; ++c)
+      chosen->SetComponent(i, c, c < 3 ? 25.0 : 0.0); // size 0.2
+  grid->GetPointData()->AddArray(chosen);
+  for (vtkIdType i = 0; i < original->GetNumberOfTuples(); ++i)
+    for (int c = 0; c < 6; ++c)
+      original->SetComponent(i, c, c < 3 ? 1.0 : 0.0); // the identity
+  vtkNew<vtkCavityRemeshFilter> filter;
+  filter->SetController(nullptr);
+  filter->SetInputData(grid);
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "M2");
+  MessageCapture capture(filter);
+  filter->Update();
+  ASSERT_TRUE(capture.Errors().empty()) << capture.Errors();
+  vtkDataArray* out = filter->GetOutput()->GetPointData()->GetArray("metric");
+  ASSERT_NE(out, nullptr);
+  for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
+    ASSERT_NEAR(out->GetComponent(i, 0), 25.0, 1e-9) << "point " << i;
 }
