@@ -117,11 +117,12 @@ def main():
     reader = OpenDataFile(args.input)
     if reader is None:
         pa.die("no reader for '%s'" % args.input)
-    if args.levels == 0 and args.input.endswith(".pvtu"):
+    if args.input.endswith(".pvtu"):
         # The pieces of a .pvtu (an adaptation's output) repeat their seam
         # points: merged, as the report of an adaptation reads its output;
-        # unmerged, every seam face would count as an uncovered boundary face.
-        # The reader spreads the pieces over the ranks.
+        # unmerged, every seam face would count as an uncovered boundary face
+        # in a report, and stay an internal crack in a re-adaptation. The
+        # reader spreads the pieces over the ranks.
         mesh = CleantoGrid(Input=reader)
     else:
         mesh = pa.distribute(reader)

@@ -12,6 +12,7 @@
 
 #include <vtkAppendFilter.h>
 #include <vtkCellData.h>
+#include <vtkCellType.h>
 #include <vtkCommunicator.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -462,7 +463,27 @@ int vtkParallelAdaptFilter::RequestData(
   // ---- level 1: work, Hilbert partition into ranks x threads parts,
   // redistributed ----
   const int threads = this->ThreadsPerRank;
-  const int firstParts = ranks * threads;
+  // One level only: it is the last, remeshed as one part (gathered on rank 0).
+  // Never more parts than tets (a coarse input on many cores).
+  long long tets = 0;
+  for (vtkIdType i = 0; i < source->GetNumberOfCells(); ++i)
+    tets += source->GetCellType(i) == VTK_TETRA;
+  if (c)
+  {
+    long long all = tets;
+    c->AllReduce(&tets, &all, 1, vtkCommunicator::SUM_OP);
+    tets = all;
+  }
+  const int firstParts = this->MaximumNumberOfLevels == 1
+    ? 1
+    : static_cast<int>(std::max<long long>(1, std::min<long long>(ranks * threads, tets)));
+  // The metric's name, the same on every rank: an empty piece has no arrays.
+  std::string metricName = vtkParaAdaptMeshConverter::MetricArrayName();
+  if (metric && metric->GetName())
+    metricName = metric->GetName();
+  else if (vtkInformation* selection = this->GetInputArrayInformation(0))
+    if (selection->Has(vtkDataObject::FIELD_NAME()))
+      metricName = selection->Get(vtkDataObject::FIELD_NAME());
   const int usableCores = UsableCores();
   if (threads > 1 && usableCores > 0 && usableCores < threads)
   {
@@ -487,12 +508,12 @@ int vtkParallelAdaptFilter::RequestData(
   options.remesh.passes = this->NumberOfPasses;
 
   vtkSmartPointer<vtkUnstructuredGrid> local = source;
-  if (firstParts > 1)
+  if (firstParts > 1 || ranks > 1)
   {
     vtkNew<vtkMetricWorkFilter> work;
     work->SetInputData(source);
     work->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, metric->GetName());
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, metricName.c_str());
     vtkNew<vtkMeshPartitionFilter> partition;
     partition->SetInputConnection(work->GetOutputPort());
     partition->SetController(this->Controller);
@@ -501,6 +522,14 @@ int vtkParallelAdaptFilter::RequestData(
     partition->SetRedistribute(true);
     partition->Update();
     local = vtkUnstructuredGrid::SafeDownCast(partition->GetOutputDataObject(0));
+    // A partition that failed (its own message says why) hands on no cells:
+    // the job must stop, not finish an empty mesh over the previous output.
+    long long cells[2] = { source->GetNumberOfCells(), local ? local->GetNumberOfCells() : 0 };
+    long long total[2] = { cells[0], cells[1] };
+    if (c)
+      c->AllReduce(cells, total, 2, vtkCommunicator::SUM_OP);
+    if (total[1] != total[0])
+      error = "the level-1 partition failed (see its message above)";
   }
   TetMesh mesh;
   std::vector<int> partOfTet;
@@ -509,7 +538,7 @@ int vtkParallelAdaptFilter::RequestData(
     vtkParaAdaptMeshConverter::Options convert;
     convert.deriveBoundaryTriangles = false;
     std::vector<long long> cellOfTet;
-    vtkDataArray* localMetric = local->GetPointData()->GetArray(metric->GetName());
+    vtkDataArray* localMetric = local->GetPointData()->GetArray(metricName.c_str());
     if (!vtkParaAdaptMeshConverter::ToTetMesh(local, localMetric, convert, mesh, error, &cellOfTet))
       error = "after partitioning: " + error;
     vtkParaAdaptMeshConverter::GlobalIdsOfTets(local, cellOfTet, mesh);
@@ -530,6 +559,8 @@ int vtkParallelAdaptFilter::RequestData(
   if (AnyRank(!error.empty(), c))
   {
     vtkErrorMacro(<< (error.empty() ? "another rank failed: see its message" : error));
+    if (rank == 0)
+      RemoveEmptyDirectory(scratchDir);
     return 0;
   }
   long long topId = -1;

@@ -163,6 +163,13 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
 {
   RemeshResult result;
   const Clock::time_point start = Clock::now();
+  if (options.hmin > 0.0 && options.hmax > 0.0 && options.hmin > options.hmax)
+  {
+    std::ostringstream error;
+    error << "hmin (" << options.hmin << ") is above hmax (" << options.hmax << ")";
+    result.error = error.str();
+    return result;
+  }
   result.error = ValidateRemeshInput(mesh);
   if (!result.error.empty())
     return result;

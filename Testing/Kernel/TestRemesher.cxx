@@ -231,6 +231,17 @@ TEST(Remesher, BadInputIsRefusedAndTheMeshIsUntouched)
   EXPECT_FALSE(result.ok);
   EXPECT_NE(result.error.find("tet 3"), std::string::npos) << result.error;
 
+  // hmin above hmax would clip every size to hmin: refused.
+  SetUniformMetric(mesh, 0.2);
+  RemeshOptions crossed;
+  crossed.hmin = 0.5;
+  crossed.hmax = 0.1;
+  const std::vector<Index> beforeCrossed = mesh.tetVertices;
+  result = Remesh(mesh, crossed);
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.error.find("hmin (0.5) is above hmax (0.1)"), std::string::npos) << result.error;
+  EXPECT_EQ(mesh.tetVertices, beforeCrossed);
+
   // A tet given twice: its faces are each shared by three tets, and the
   // error names the first such face and its tets.
   std::swap(mesh.tetVertices[4 * 3], mesh.tetVertices[4 * 3 + 1]);

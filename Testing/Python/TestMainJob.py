@@ -95,6 +95,13 @@ sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", pieced, "--metri
             "--complexity", "4000", "--output", reported, "--levels", "0"]
 paraadapt_main.main()
 print("an output of %d pieces reported valid with --levels 0" % len(written))
+# And re-adapted: its seam points merged first, or they stayed internal cracks
+# (the job reads its output back and dies unless it is valid).
+sys.argv = ["paraadapt_main.py", "--plugin", plugin, "--input", pieced, "--metric", "cube-linear",
+            "--complexity", "4000", "--output", os.path.join(out_dir, "readapted.pvtu"),
+            "--min-tets-per-part", "2000"]
+paraadapt_main.main()
+print("an output of %d pieces re-adapted into a valid mesh" % len(written))
 
 # From a solution instead of a metric: --solution names a point array of the input.
 # The Pragmatic mesh (49 k tets) beside the test mesh: the Hessian of each rank's

@@ -177,8 +177,13 @@ if rank == 0 and rows:
 # ---- a rank that holds no input cells (the reader puts the mesh on rank 0) ----
 if ranks > 1:
     lopsided_pvtu = os.path.join(out_dir, "lopsided.pvtu")
-    undistributed = AnalyticMetric(Input=OpenDataFile(mesh_file), MetricName=metric_name,
-                                   Complexity=complexity)
+    # As a Medit reader with its .sol gives it: the empty rank has no arrays
+    # at all, not even the metric (the filter crashed on such a rank).
+    undistributed = ProgrammableFilter(
+        Input=AnalyticMetric(Input=OpenDataFile(mesh_file), MetricName=metric_name, Complexity=complexity),
+        Script="o = self.GetOutput(); o.ShallowCopy(self.GetInput())\n"
+               "if o.GetNumberOfCells() == 0:\n"
+               "    o.GetPointData().Initialize()")
     lopsided = ParallelAdapt(Input=undistributed, Metric=["POINTS", "metric"], FileName=lopsided_pvtu,
                              Overwrite=1, ThreadsPerRank=threads, MinimumTetsPerPart=2000)
     lopsided.UpdatePipeline()
