@@ -11,6 +11,8 @@
 #include <vtkPointSet.h>
 #include <vtkSMPTools.h>
 
+#include <cmath>
+
 vtkStandardNewMacro(vtkAnalyticMetricFilter);
 
 vtkAnalyticMetricFilter::vtkAnalyticMetricFilter()
@@ -37,6 +39,13 @@ int vtkAnalyticMetricFilter::RequestData(
   {
     vtkErrorMacro("unknown metric name '" << (this->MetricName ? this->MetricName : "")
                                           << "': expected cube-linear, polar-1, polar-2 or uniform");
+    output->Initialize();
+    return 0;
+  }
+  if (!(this->Complexity >= 0.0) || !std::isfinite(this->Complexity))
+  {
+    vtkErrorMacro("Complexity must be 0 (the metric as defined) or a positive number (got "
+      << this->Complexity << ")");
     output->Initialize();
     return 0;
   }

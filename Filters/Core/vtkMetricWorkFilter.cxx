@@ -45,6 +45,7 @@ int vtkMetricWorkFilter::RequestData(
   std::vector<long long> cellOfTet, cellOfTriangle;
   vtkParaAdaptMeshConverter::Options options;
   options.deriveBoundaryTriangles = false; // work goes to the cells the user has
+  options.requirePositiveTets = true;      // an inverted tet has no meaningful work
   if (!vtkParaAdaptMeshConverter::ToTetMesh(
         input, metric, options, mesh, error, &cellOfTet, &cellOfTriangle))
   {

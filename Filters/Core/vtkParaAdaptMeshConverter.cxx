@@ -323,6 +323,19 @@ bool vtkParaAdaptMeshConverter::ConvertMetric(vtkDataArray* metric, std::vector<
     }
     else
     {
+      // A full tensor must be symmetric (to rounding): symmetrising a
+      // non-symmetric one would remesh to a metric the user did not give.
+      double scale = 0.0;
+      for (int k = 0; k < 9; ++k)
+        scale = std::max(scale, std::fabs(tuple[k]));
+      const int pairs[3][2] = { { 1, 3 }, { 2, 6 }, { 5, 7 } };
+      for (const auto& pair : pairs)
+        if (std::fabs(tuple[pair[0]] - tuple[pair[1]]) > 1e-9 * scale)
+        {
+          error = "metric at " + pointName(p) + " is not symmetric (" + std::to_string(tuple[pair[0]]) +
+            " against " + std::to_string(tuple[pair[1]]) + ")";
+          return false;
+        }
       m = paraadapt::FromFullMatrix(tuple);
     }
     if (!paraadapt::IsSymmetricPositiveDefinite(m))

@@ -5,9 +5,11 @@
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
 
+#include <vtkCellType.h>
 #include <vtkCommunicator.h>
 #include <vtkDataArray.h>
 #include <vtkDataObject.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkGhostCellsGenerator.h>
 #include <vtkIdTypeArray.h>
@@ -17,6 +19,7 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <string>
@@ -58,6 +61,12 @@ int vtkSolutionMetricFilter::RequestData(
   {
     error = std::string("the solution array '") + (solution->GetName() ? solution->GetName() : "") +
       "' has " + std::to_string(solution->GetNumberOfComponents()) + " components, not 1";
+  }
+  else if (solution->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    error = std::string("the solution array '") + (solution->GetName() ? solution->GetName() : "") +
+      "' has " + std::to_string(solution->GetNumberOfTuples()) + " values for " +
+      std::to_string(input->GetNumberOfPoints()) + " points: it must be a point array";
   }
   paraadapt::TetMesh mesh;
   std::vector<double> field;
@@ -119,6 +128,20 @@ int vtkSolutionMetricFilter::RequestData(
       c->AllReduce(&v, &s, 1, vtkCommunicator::MAX_OP);
       return s;
     };
+  }
+  // Ghost cells of the input are another rank's: they helped the fit, but
+  // the complexity integral counts each tet once, on its owner.
+  if (vtkUnsignedCharArray* ghosts = input->GetCellGhostArray())
+  {
+    paraadapt::Index t = 0;
+    for (vtkIdType cell = 0; cell < input->GetNumberOfCells(); ++cell)
+    {
+      if (input->GetCellType(cell) != VTK_TETRA)
+        continue;
+      if ((ghosts->GetValue(cell) & vtkDataSetAttributes::DUPLICATECELL) && t < mesh.TetCapacity())
+        mesh.RemoveTet(t);
+      ++t;
+    }
   }
   error = paraadapt::LpMetric(mesh, hessians, options, metric);
   if (!error.empty())

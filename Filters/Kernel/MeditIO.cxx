@@ -27,6 +27,12 @@ constexpr std::int32_t KwDimension = 3;
 constexpr std::int32_t KwVertices = 4;
 constexpr std::int32_t KwTriangles = 6;
 constexpr std::int32_t KwTetrahedra = 8;
+// Elements the kernel has no room for: a file with some is refused rather
+// than read without them (a hole where they were).
+constexpr std::int32_t KwQuadrilaterals = 7;
+constexpr std::int32_t KwPrisms = 9;
+constexpr std::int32_t KwHexahedra = 10;
+constexpr std::int32_t KwPyramids = 49;
 constexpr std::int32_t KwEnd = 54;
 constexpr std::int32_t KwSolAtVertices = 62;
 
@@ -703,6 +709,23 @@ int ReadMeshKeyword(Source& in, std::int32_t code, MeshState& st, std::string& e
       ok = StartDataKeyword(st.dimension, st.seen, code, "Tetrahedra", error) &&
         ReadElements(in, "Tetrahedra", "tetrahedron", 4, m.tetVertices, m.tetRefs, error);
       break;
+    case KwQuadrilaterals:
+    case KwPrisms:
+    case KwHexahedra:
+    case KwPyramids:
+    {
+      const char* name = code == KwQuadrilaterals ? "Quadrilaterals"
+        : code == KwPrisms                         ? "Prisms"
+        : code == KwHexahedra                      ? "Hexahedra"
+                                                   : "Pyramids";
+      const int nodes = code == KwQuadrilaterals ? 4 : code == KwPrisms ? 6 : code == KwHexahedra ? 8 : 5;
+      std::int64_t count = 0;
+      ok = ReadCount(in, name, static_cast<std::size_t>(nodes + 1), 0, count, error);
+      if (ok && count > 0)
+        ok = Fail(error, std::string("the file has ") + Num(count) + " " + name +
+            ": only Tetrahedra and Triangles are read (split the mesh into tetrahedra first)");
+      break;
+    }
     default:
       return 0;
   }
@@ -769,7 +792,8 @@ std::int32_t KeywordCode(std::string_view name)
 {
   static const std::pair<const char*, std::int32_t> codes[] = { { "Dimension", KwDimension },
     { "Vertices", KwVertices }, { "Triangles", KwTriangles }, { "Tetrahedra", KwTetrahedra },
-    { "SolAtVertices", KwSolAtVertices } };
+    { "Quadrilaterals", KwQuadrilaterals }, { "Prisms", KwPrisms }, { "Hexahedra", KwHexahedra },
+    { "Hexaedra", KwHexahedra }, { "Pyramids", KwPyramids }, { "SolAtVertices", KwSolAtVertices } };
   for (const auto& c : codes)
   {
     if (name == c.first)

@@ -6,9 +6,11 @@
 #include "vtkMeditReader.h"
 #include "vtkMeditWriter.h"
 #include "vtkMetricConformityFilter.h"
+#include "vtkMetricWorkFilter.h"
 #include "vtkSolutionMetricFilter.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
@@ -326,4 +328,74 @@ TEST(BadInput, SolutionMetricGivesAMetricOnGoodInput)
   bool metric = false;
   EXPECT_EQ(SolutionMetricErrors(grid, &metric), "");
   EXPECT_TRUE(metric);
+}
+
+// Found by a review: a solution on cells, a non-symmetric full metric, a
+// complexity that is no number, and an inverted tet under MetricWork were
+// all taken without an error.
+TEST(BadInput, ArraysAndValuesThatAreNotWhatTheFilterNeeds)
+{
+  {
+    auto grid = MakeCube(2);
+    vtkNew<vtkDoubleArray> u;
+    u->SetName("u");
+    u->SetNumberOfTuples(grid->GetNumberOfCells());
+    u->Fill(1.0);
+    grid->GetCellData()->AddArray(u);
+    vtkNew<vtkSolutionMetricFilter> filter;
+    filter->SetController(nullptr);
+    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "u");
+    filter->SetInputData(grid);
+    MessageCapture capture(filter);
+    filter->Update();
+    EXPECT_NE(capture.Errors().find("it must be a point array"), std::string::npos)
+      << capture.Errors();
+    EXPECT_EQ(filter->GetOutput()->GetPointData()->GetArray("metric"), nullptr);
+  }
+  {
+    auto grid = MakeCube(1);
+    vtkNew<vtkDoubleArray> full;
+    full->SetName("full");
+    full->SetNumberOfComponents(9);
+    full->SetNumberOfTuples(grid->GetNumberOfPoints());
+    const double tensor[9] = { 100, 500, 0, -500, 100, 0, 0, 0, 100 };
+    for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+      full->SetTuple(p, tensor);
+    grid->GetPointData()->AddArray(full);
+    vtkNew<vtkMetricConformityFilter> filter;
+    filter->SetController(nullptr);
+    filter->PrintReportOff();
+    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "full");
+    filter->SetInputData(grid);
+    MessageCapture capture(filter);
+    filter->Update();
+    EXPECT_NE(capture.Errors().find("metric at point 0 is not symmetric"), std::string::npos)
+      << capture.Errors();
+  }
+  // (A negative Complexity is clamped to 0 by its setter; NaN passes it.)
+  for (const double complexity : { std::numeric_limits<double>::quiet_NaN() })
+  {
+    auto grid = MakeCube(1);
+    vtkNew<vtkAnalyticMetricFilter> filter;
+    filter->SetInputData(grid);
+    filter->SetMetricName("polar-1");
+    filter->SetComplexity(complexity);
+    MessageCapture capture(filter);
+    filter->Update();
+    EXPECT_NE(capture.Errors().find("Complexity must be 0"), std::string::npos) << capture.Errors();
+  }
+  {
+    auto grid = MakeCube(1);
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    grid->GetCellPoints(0, n, ids);
+    const vtkIdType swapped[4] = { ids[1], ids[0], ids[2], ids[3] };
+    grid->ReplaceCell(0, 4, swapped);
+    vtkNew<vtkMetricWorkFilter> filter;
+    filter->SetInputData(grid);
+    MessageCapture capture(filter);
+    filter->Update();
+    EXPECT_NE(capture.Errors().find("cell 0 (tetrahedron 0) is inverted"), std::string::npos)
+      << capture.Errors();
+  }
 }

@@ -667,3 +667,22 @@ TEST_F(MeditIO, RejectsMalformedStructure)
     EXPECT_FALSE(error.empty());
   }
 }
+
+// Elements the kernel does not hold (hexahedra, prisms, pyramids,
+// quadrilaterals) are an error naming them, not skipped into a hole; an
+// empty section of them is harmless.
+TEST_F(MeditIO, OtherElementsAreRefusedNotDropped)
+{
+  std::string error;
+  TetMesh m;
+  std::string text = SmallAscii;
+  text.replace(text.find("End"), 3, "Prisms\n1\n1 2 3 4 1 2 1\nEnd");
+  EXPECT_FALSE(ParseText(text, m, error));
+  EXPECT_NE(error.find("the file has 1 Prisms: only Tetrahedra and Triangles are read"),
+    std::string::npos)
+    << error;
+  text = SmallAscii;
+  text.replace(text.find("End"), 3, "Hexahedra\n0\nEnd");
+  EXPECT_TRUE(ParseText(text, m, error)) << error;
+  EXPECT_EQ(m.TetCapacity(), 1);
+}

@@ -115,6 +115,27 @@ print("adapted: %d tets within 0.05 of the front, %d beyond 0.4 (density ratio %
 if ratio < 20.0:
     failures.append("the front is not refined (density ratio %.1f < 20)" % ratio)
 
+# Ghost cells in the input (another rank's tets) help the fit but count once
+# in the complexity: the same metric scale as without them.
+if ranks > 1:
+    ghosted = SolutionMetric(Input=GhostCellsGenerator(Input=field), Solution=["POINTS", "u"],
+                             Complexity=target)
+    ghosted.UpdatePipeline()
+    plain_max = ghost_max = 0.0
+    for r in range(ranks):
+        for proxy, which in ((metric, "plain"), (ghosted, "ghost")):
+            piece = servermanager.Fetch(proxy, r)
+            m = piece.GetPointData().GetArray("metric")
+            top = m.GetRange(0)[1] if m is not None and m.GetNumberOfTuples() else 0.0
+            if which == "plain":
+                plain_max = max(plain_max, top)
+            else:
+                ghost_max = max(ghost_max, top)
+    print("largest M_xx: %.6g without ghost cells, %.6g with" % (plain_max, ghost_max))
+    if not abs(ghost_max - plain_max) <= 0.05 * plain_max:
+        failures.append("ghost cells changed the metric's scale: largest M_xx %.6g against %.6g"
+                        % (ghost_max, plain_max))
+
 # Errors: no output, a message naming the problem.
 for name, array in (("missing", ["POINTS", "no-such-array"]), ("vector", ["POINTS", "coords"])):
     source = field if name == "missing" else Calculator(Input=mesh, ResultArrayName="coords",
