@@ -71,4 +71,12 @@ const std::string& MessageCapture::Warnings() const
 {
   return this->P->Warnings;
 }
+void InvertCell(vtkUnstructuredGrid* grid, vtkIdType c)
+{
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  grid->GetCellPoints(c, n, ids);
+  const vtkIdType swapped[4] = { ids[1], ids[0], ids[2], ids[3] };
+  grid->ReplaceCell(c, 4, swapped);
+}
 } // namespace paraadapt_test

@@ -15,6 +15,9 @@ namespace paraadapt_test
 /// cube-linear metric as the point array `metric`.
 vtkSmartPointer<vtkUnstructuredGrid> MakeCube(int n);
 
+/// Swaps the first two points of cell `c` (a tet): it becomes inverted.
+void InvertCell(vtkUnstructuredGrid* grid, vtkIdType c);
+
 /// Collects the error and warning messages of one algorithm instead of printing them.
 class MessageCapture
 {

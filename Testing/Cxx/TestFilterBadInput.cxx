@@ -386,11 +386,7 @@ TEST(BadInput, ArraysAndValuesThatAreNotWhatTheFilterNeeds)
   }
   {
     auto grid = MakeCube(1);
-    vtkIdType n = 0;
-    const vtkIdType* ids = nullptr;
-    grid->GetCellPoints(0, n, ids);
-    const vtkIdType swapped[4] = { ids[1], ids[0], ids[2], ids[3] };
-    grid->ReplaceCell(0, 4, swapped);
+    paraadapt_test::InvertCell(grid, 0);
     vtkNew<vtkMetricWorkFilter> filter;
     filter->SetInputData(grid);
     MessageCapture capture(filter);

@@ -117,11 +117,9 @@ TEST(CavityRemesh, NaNMetricNamesThePoint)
 TEST(CavityRemesh, InvertedTetNamesTheCell)
 {
   auto grid = MakeCube(2);
+  paraadapt_test::InvertCell(grid, 2);
   vtkIdType n = 0;
   const vtkIdType* ids = nullptr;
-  grid->GetCellPoints(2, n, ids);
-  const vtkIdType swapped[4] = { ids[1], ids[0], ids[2], ids[3] };
-  grid->ReplaceCell(2, 4, swapped);
   vtkSmartPointer<vtkUnstructuredGrid> out;
   const std::string errors = Remesh(grid, out);
   EXPECT_NE(errors.find("cell 2 (tetrahedron 2) is inverted"), std::string::npos) << errors;
