@@ -125,7 +125,12 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>The solution: a 1-component point array.</Documentation>
+        <Documentation>The solution: a 1-component point array (default name: solution).</Documentation>
+        <Hints>
+          <!-- The XML default stands: otherwise the domain picks the first point array,
+               often the reader's GlobalPointIds, and the metric would fit the numbering. -->
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="Norm" command="SetNorm" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="1"/>
@@ -148,7 +153,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Hmax" command="SetHmax" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Largest size (0: no bound).</Documentation>
+        <Documentation>Largest size (0: the diagonal of the mesh's bounding box).</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Mesh Adaptation"/>

@@ -7,10 +7,11 @@
         equal metric work and remeshes them at once with the faces between parts frozen. The
         tets no cut touches are written at once as .vtu pieces and leave memory; the tets
         around the cuts (the balls of their vertices, enlarged by the cavities of the next
-        operations) form the next level's domain, which is partitioned again with BFS with
-        restart into fewer parts, until nothing is left. The .pvtu is written last, once every
-        piece is on disk; the pieces share points by global id, so ParaView opens it as one
-        conforming mesh. The second output is one row per level.
+        operations) form the next level's domain, which is partitioned again (BFS with
+        restart rooted in Hilbert order) into fewer parts, until nothing is left. The .pvtu
+        is written last, once every piece is on disk; the pieces repeat their shared points
+        (same global id, same coordinates): apply Clean to Grid to see one conforming mesh.
+        The second output is one row per level.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -86,7 +87,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Gradation" command="SetGradation" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Largest size growth per unit metric length, as Mmg's -hgrad (0 or 1 = none).</Documentation>
+        <Documentation>Largest size growth per unit metric length, as Mmg's -hgrad (any value up to 1 = none).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RidgeAngle" command="SetRidgeAngle" number_of_elements="1" default_values="45">
         <DoubleRangeDomain name="range" min="0" max="180"/>
@@ -97,8 +98,8 @@
         <Documentation>Most remeshing passes per part.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Verbosity" command="SetVerbosity" number_of_elements="1" default_values="0">
-        <IntRangeDomain name="range" min="0" max="3"/>
-        <Documentation>1: one line per level on standard output (rank 0).</Documentation>
+        <IntRangeDomain name="range" min="0" max="1"/>
+        <Documentation>1: one line per level on standard output (rank 0); 0: none.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Levels" index="1"/>

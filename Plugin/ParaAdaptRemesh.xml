@@ -48,7 +48,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Gradation" command="SetGradation" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Largest size growth per unit metric length along an edge, as Mmg's -hgrad (0 or 1 = no gradation).</Documentation>
+        <Documentation>Largest size growth per unit metric length along an edge, as Mmg's -hgrad (any value up to 1 = no gradation).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RidgeAngle" command="SetRidgeAngle" number_of_elements="1" default_values="45">
         <DoubleRangeDomain name="range" min="0" max="180"/>

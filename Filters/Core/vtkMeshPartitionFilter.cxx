@@ -251,13 +251,15 @@ int vtkMeshPartitionFilter::RequestData(
   {
     vtkDataArray* workArray = this->GetInputArrayToProcess(0, source);
     // A name other than the default that the input does not have is a
-    // mistake to report, not a reason to count every tet 1 ("None" is what
-    // ParaView's proxies set when the input has no cell array to offer).
+    // mistake to report, not a reason to count every tet 1. The GUI's
+    // "None (unit work)" (the XML's none_string) and "None" (what a proxy
+    // sets when the input has no cell array to offer) choose unit work.
     vtkInformation* selection = this->GetInputArrayInformation(0);
     const std::string named = selection && selection->Has(vtkDataObject::FIELD_NAME())
       ? selection->Get(vtkDataObject::FIELD_NAME())
       : "";
     if (!workArray && !named.empty() && named != "work" && named != "None" &&
+      named != "None (unit work)" &&
       source->GetNumberOfCells() > 0)
       error = "no cell array '" + named + "' for the work";
     else

@@ -695,6 +695,10 @@ TEST(PartitionBadInput, NamedArraysMustBeThereAndBeCellArrays)
   Partition missing(grid, 4, "foo");
   EXPECT_TRUE(Contains(missing.errors, "no cell array 'foo' for the work")) << missing.errors;
   EXPECT_EQ(missing.Output()->GetNumberOfCells(), 0);
+  // The GUI's choice of no array (the XML's none_string) is unit work.
+  Partition none(grid, 4, "None (unit work)");
+  EXPECT_EQ(none.errors, "");
+  EXPECT_EQ(none.Output()->GetNumberOfCells(), grid->GetNumberOfCells());
 
   vtkNew<vtkDoubleArray> pointWork;
   pointWork->SetName("pointwork");

@@ -30,7 +30,14 @@ interface = InterfaceExtraction(Input=partition)
 conformity = MetricConformity(Input=metric, PrintReport=0)
 remesh = CavityRemesh(Input=metric)
 adapt = ParallelAdapt(Input=metric)
-expected = [(work, "Metric", 0, "metric"), (partition, "Work", 1, "work"),
+solved = SolutionMetric(Input=Calculator(Input=mesh, ResultArrayName="solution", Function="coordsX*coordsX"),
+                        Complexity=2000)
+# Made once its input has run too: the domain then lists the reader's
+# GlobalPointIds first, which must not replace the default name.
+mesh.UpdatePipeline()
+solved_late = SolutionMetric(Input=mesh, Complexity=2000)
+expected = [(solved, "Solution", 0, "solution"), (solved_late, "Solution", 0, "solution"),
+            (work, "Metric", 0, "metric"), (partition, "Work", 1, "work"),
             (interface, "Partition", 1, "partition"), (conformity, "Metric", 0, "metric"),
             (remesh, "Metric", 0, "metric"), (adapt, "Metric", 0, "metric")]
 for proxy, name, association, array in expected:
