@@ -22,4 +22,8 @@ int Orient3d(const double* a, const double* b, const double* c, const double* d)
   const CGAL::Orientation o = CGAL::orientation(ToCgal(a), ToCgal(b), ToCgal(c), ToCgal(d));
   return o == CGAL::POSITIVE ? 1 : (o == CGAL::NEGATIVE ? -1 : 0);
 }
+bool Collinear(const double* a, const double* b, const double* c)
+{
+  return CGAL::collinear(ToCgal(a), ToCgal(b), ToCgal(c));
+}
 } // namespace paraadapt

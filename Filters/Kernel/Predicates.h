@@ -12,6 +12,9 @@ namespace paraadapt
  * A floating-point filter answers most calls; exact arithmetic the rest.
  */
 int Orient3d(const double* a, const double* b, const double* c, const double* d);
+
+/// Whether the double points a, b, c lie exactly on one line (exact).
+bool Collinear(const double* a, const double* b, const double* c);
 } // namespace paraadapt
 
 #endif

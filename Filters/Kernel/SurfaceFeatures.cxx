@@ -1,5 +1,7 @@
 #include "SurfaceFeatures.h"
 
+#include "Predicates.h"
+
 #include "Interface.h"
 
 #include <algorithm>
@@ -65,6 +67,7 @@ void SurfaceFeatures::Build(const TetMesh& mesh, double ridgeAngleDegrees, bool 
     [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key; });
   const double cosLimit = std::cos(ridgeAngleDegrees * M_PI / 180.0);
   std::vector<Index> ridgeCount(np, 0);
+  std::vector<Index> ridgeEnds(2 * std::size_t(np), InvalidIndex); // a point's first two
   for (std::size_t i = 0; i < uses.size();)
   {
     std::size_t j = i;
@@ -88,16 +91,28 @@ void SurfaceFeatures::Build(const TetMesh& mesh, double ridgeAngleDegrees, bool 
     if (ridge)
     {
       this->Ridges.insert(uses[i].key);
-      ++ridgeCount[static_cast<Index>(uses[i].key >> 32)];
-      ++ridgeCount[static_cast<Index>(uses[i].key & 0xFFFFFFFFu)];
+      const Index a = static_cast<Index>(uses[i].key >> 32);
+      const Index b = static_cast<Index>(uses[i].key & 0xFFFFFFFFu);
+      for (const auto& [p, q] : { std::pair<Index, Index>{ a, b }, std::pair<Index, Index>{ b, a } })
+      {
+        if (ridgeCount[p] < 2)
+          ridgeEnds[2 * std::size_t(p) + ridgeCount[p]] = q;
+        ++ridgeCount[p];
+      }
     }
     i = j;
   }
+  // A point on two ridge edges is a ridge point only where they continue one
+  // line (exactly): at a bend of the ridge it is a corner, or moving it along
+  // one edge would change the ridge and the surfaces it bounds.
   for (Index p = 0; p < np; ++p)
   {
     if (this->Kinds[p] != PointKind::Surface || ridgeCount[p] == 0)
       continue;
-    this->Kinds[p] = ridgeCount[p] == 2 ? PointKind::Ridge : PointKind::Corner;
+    const bool straight = ridgeCount[p] == 2 &&
+      Collinear(mesh.PointPtr(ridgeEnds[2 * std::size_t(p)]), mesh.PointPtr(p),
+        mesh.PointPtr(ridgeEnds[2 * std::size_t(p) + 1]));
+    this->Kinds[p] = straight ? PointKind::Ridge : PointKind::Corner;
   }
 }
 

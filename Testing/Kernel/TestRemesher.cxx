@@ -538,3 +538,58 @@ TEST(Remesher, TheChecksAfterEveryPassFindNothingOnAnAdaptationWithConstrainedFa
     EXPECT_GE(result.passes.size(), 2u) << "size " << size;
   }
 }
+
+// A patch of another reference on a face (the square [0.25, 0.75]^2 of
+// z = 1, ref 7): its corners are bends of the ridge that bounds it, so they
+// are corners and never move, and the patch keeps its area whether the mesh
+// is refined or coarsened (a review found it shrunk to nothing at size 0.5).
+TEST(Remesher, ABendInARidgeIsACornerAndThePatchKeepsItsArea)
+{
+  for (const double size : { 0.1, 0.5 })
+  {
+    TetMesh mesh = MakeCubeMesh(4);
+    const auto inSquare = [&](Index s) {
+      const Index* v = mesh.Triangle(s);
+      double c[3] = { 0, 0, 0 };
+      for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i)
+          c[i] += mesh.PointPtr(v[k])[i] / 3.0;
+      return c[2] == 1.0 && c[0] > 0.25 && c[0] < 0.75 && c[1] > 0.25 && c[1] < 0.75;
+    };
+    for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+      if (mesh.IsTriangleAlive(s) && inSquare(s))
+        mesh.triRefs[s] = 7;
+    const auto areaOf = [](const TetMesh& m, int ref) {
+      double area = 0.0;
+      for (Index s = 0; s < m.TriangleCapacity(); ++s)
+      {
+        if (!m.IsTriangleAlive(s) || m.triRefs[s] != ref)
+          continue;
+        const double* a = m.PointPtr(m.Triangle(s)[0]);
+        const double* b = m.PointPtr(m.Triangle(s)[1]);
+        const double* c = m.PointPtr(m.Triangle(s)[2]);
+        const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+        const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+        const double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+          u[0] * w[1] - u[1] * w[0] };
+        area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      }
+      return area;
+    };
+    ASSERT_NEAR(areaOf(mesh, 7), 0.25, 1e-12);
+    SetUniformMetric(mesh, size);
+    const RemeshResult result = Remesh(mesh);
+    ASSERT_TRUE(result.ok) << result.error;
+    EXPECT_TRUE(Report(mesh).IsValid());
+    EXPECT_NEAR(areaOf(mesh, 7), 0.25, 1e-12) << "size " << size;
+    for (const Point3 corner : { Point3{ 0.25, 0.25, 1 }, Point3{ 0.75, 0.25, 1 },
+           Point3{ 0.25, 0.75, 1 }, Point3{ 0.75, 0.75, 1 } })
+    {
+      bool found = false;
+      for (Index p = 0; p < mesh.NumberOfPoints() && !found; ++p)
+        found = mesh.Point(p) == corner;
+      EXPECT_TRUE(found) << "size " << size << ": the patch corner (" << corner[0] << ", "
+                         << corner[1] << ") moved or went";
+    }
+  }
+}
