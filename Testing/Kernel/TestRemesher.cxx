@@ -593,3 +593,53 @@ TEST(Remesher, ABendInARidgeIsACornerAndThePatchKeepsItsArea)
     }
   }
 }
+
+// A cube turned about an oblique axis: its faces are planes whose points are
+// coplanar only to rounding. Surface swaps must still happen there (they
+// needed exact coplanarity, and the worst tet fell from 0.61 to 0.25), and
+// the surface must stay on its planes to rounding.
+TEST(Remesher, ARotatedCubeAdaptsAsWellAsAnAlignedOne)
+{
+  TetMesh mesh = MakeCubeMesh(3);
+  const double c = std::cos(0.7), s = std::sin(0.7), k = 1.0 / std::sqrt(3.0);
+  const double axis[3] = { k, k, k };
+  // Rodrigues' rotation matrix about `axis` by 0.7 rad.
+  double r[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      r[i][j] = (i == j ? c : 0.0) + (1 - c) * axis[i] * axis[j];
+  r[0][1] -= s * axis[2];
+  r[0][2] += s * axis[1];
+  r[1][0] += s * axis[2];
+  r[1][2] -= s * axis[0];
+  r[2][0] -= s * axis[1];
+  r[2][1] += s * axis[0];
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    const Point3 x = mesh.Point(p);
+    for (int i = 0; i < 3; ++i)
+      mesh.coords[3 * p + i] = r[i][0] * x[0] + r[i][1] * x[1] + r[i][2] * x[2];
+  }
+  SetUniformMetric(mesh, 0.12);
+  const RemeshResult result = Remesh(mesh);
+  ASSERT_TRUE(result.ok) << result.error;
+  const ConformityReport report = Report(mesh);
+  ASSERT_TRUE(report.IsValid()) << report.Format();
+  EXPECT_GT(report.qualityMin, 0.5) << report.Format();
+  // Each surface triangle on its face's plane: normal R e_axis, offset 0 or 1.
+  double worst = 0.0;
+  for (Index t = 0; t < mesh.TriangleCapacity(); ++t)
+  {
+    if (!mesh.IsTriangleAlive(t) || mesh.triRefs[t] < 1)
+      continue;
+    const int a = (mesh.triRefs[t] - 1) / 2;
+    const double offset = (mesh.triRefs[t] - 1) % 2;
+    for (int v = 0; v < 3; ++v)
+    {
+      const double* x = mesh.PointPtr(mesh.Triangle(t)[v]);
+      const double along = r[0][a] * x[0] + r[1][a] * x[1] + r[2][a] * x[2];
+      worst = std::max(worst, std::fabs(along - offset));
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+}
