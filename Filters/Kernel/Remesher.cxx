@@ -10,6 +10,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <new>
 #include <ostream>
 #include <sstream>
@@ -26,6 +27,59 @@ double Since(Clock::time_point start)
 }
 
 /// Drops the removed points and fills the tet and triangle holes.
+/// The reference of the triangles Remesh puts, for its own use, on faces
+/// between regions (tets of different references) that the input gave no
+/// triangle: they make the interface a surface that the operators keep, and
+/// they are removed again before the output.
+constexpr int RegionInterfaceRef = std::numeric_limits<int>::max();
+
+/// Adds a RegionInterfaceRef triangle on every face between tets of different
+/// references that carries no triangle. Needs adjacency. Returns the number
+/// added (0, at once, when every tet has one reference).
+Index AddRegionInterfaceTriangles(TetMesh& mesh)
+{
+  const Index nt = mesh.TetCapacity();
+  int first = 0;
+  bool several = false, seen = false;
+  for (Index t = 0; t < nt && !several; ++t)
+    if (mesh.IsTetAlive(t))
+    {
+      several = seen && mesh.tetRefs[t] != first;
+      first = seen ? first : mesh.tetRefs[t];
+      seen = true;
+    }
+  if (!several)
+    return 0;
+  std::vector<std::array<Index, 3>> given;
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.IsTriangleAlive(s))
+    {
+      const Index* v = mesh.Triangle(s);
+      std::array<Index, 3> key{ v[0], v[1], v[2] };
+      std::sort(key.begin(), key.end());
+      given.push_back(key);
+    }
+  std::sort(given.begin(), given.end());
+  Index added = 0;
+  for (Index t = 0; t < nt; ++t)
+    for (int f = 0; mesh.IsTetAlive(t) && f < 4; ++f)
+    {
+      const Index n = mesh.NeighborTet(t, f);
+      if (n == InvalidIndex || n < t || mesh.tetRefs[n] == mesh.tetRefs[t])
+        continue;
+      const Index* v = mesh.Tet(t);
+      const Index a = v[TetMesh::FaceVertex(f, 0)], b = v[TetMesh::FaceVertex(f, 1)],
+                  c = v[TetMesh::FaceVertex(f, 2)];
+      std::array<Index, 3> key{ a, b, c };
+      std::sort(key.begin(), key.end());
+      if (std::binary_search(given.begin(), given.end(), key))
+        continue;
+      mesh.AddTriangle(a, b, c, RegionInterfaceRef);
+      ++added;
+    }
+  return added;
+}
+
 void CompactPoints(TetMesh& mesh, const SurfaceFeatures& features)
 {
   mesh.Compact();
@@ -176,6 +230,9 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
   result.ok = true;
   result.inputTets = mesh.NumberOfTets();
   mesh.AddMissingBoundaryTriangles(0);
+  // Interfaces between regions without triangles would otherwise be interior
+  // points, free to move: the regions' volumes changed (-13.8 % at size 0.6).
+  AddRegionInterfaceTriangles(mesh);
   // The input metric, clipped and graded, is the background field.
   if (options.hmin > 0.0 || options.hmax > 0.0)
     for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
@@ -282,6 +339,9 @@ RemeshResult Remesh(TetMesh& mesh, const RemeshOptions& options)
     if (quietPasses >= 3 || (c.splits + c.surfaceSplits + c.collapses + c.swaps + c.moves == 0))
       break;
   }
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (mesh.IsTriangleAlive(s) && mesh.triRefs[s] == RegionInterfaceRef)
+      mesh.RemoveTriangle(s);
   CompactPoints(mesh, state.Features);
   result.outputTets = mesh.NumberOfTets();
   result.seconds = Since(start);

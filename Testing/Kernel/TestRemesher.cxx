@@ -643,3 +643,39 @@ TEST(Remesher, ARotatedCubeAdaptsAsWellAsAnAlignedOne)
   }
   EXPECT_LT(worst, 1e-12);
 }
+
+// Two regions (tet refs 1 for x < 0.5, 2 beyond) and no triangle between
+// them: the interface is kept as if it were a surface, each region keeps its
+// volume, and no triangle the input did not have is added to the output
+// (a review found region 1 at 0.431 of 0.5 after a coarsening to size 0.6).
+TEST(Remesher, RegionsWithoutTrianglesBetweenThemKeepTheirVolumes)
+{
+  for (const double size : { 0.1, 0.6 })
+  {
+    TetMesh mesh = MakeCubeMesh(4);
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    {
+      double x = 0.0;
+      for (int k = 0; k < 4; ++k)
+        x += mesh.PointPtr(mesh.Tet(t)[k])[0] / 4.0;
+      mesh.tetRefs[t] = x < 0.5 ? 1 : 2;
+    }
+    SetUniformMetric(mesh, size);
+    const RemeshResult result = Remesh(mesh);
+    ASSERT_TRUE(result.ok) << result.error;
+    EXPECT_TRUE(Report(mesh).IsValid());
+    double volume[3] = { 0, 0, 0 };
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+      if (mesh.IsTetAlive(t))
+      {
+        const Index* v = mesh.Tet(t);
+        volume[mesh.tetRefs[t]] +=
+          TetVolume(mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]), mesh.PointPtr(v[3]));
+      }
+    EXPECT_NEAR(volume[1], 0.5, 1e-12) << "size " << size;
+    EXPECT_NEAR(volume[2], 0.5, 1e-12) << "size " << size;
+    for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+      if (mesh.IsTriangleAlive(s))
+        ASSERT_GE(mesh.triRefs[s], 1) << "a triangle the input did not have";
+  }
+}
