@@ -6,23 +6,19 @@
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
 
-#include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataObject.h>
-#include <vtkDataSetAttributes.h>
-#include <vtkExtractCells.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
-#include <vtkIdList.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkProbeFilter.h>
+#include <vtkRemoveGhosts.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
@@ -92,19 +88,12 @@ int vtkCavityRemeshFilter::RequestData(
   // id on every rank (new points are numbered after them), as in the other
   // parallel filters.
   vtkSmartPointer<vtkUnstructuredGrid> owned = given;
-  if (vtkUnsignedCharArray* ghosts = given->GetCellGhostArray())
+  if (given->GetCellGhostArray())
   {
-    vtkNew<vtkIdList> keep;
-    for (vtkIdType c = 0; c < given->GetNumberOfCells(); ++c)
-      if (!(ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL))
-        keep->InsertNextId(c);
-    vtkNew<vtkExtractCells> extract;
-    extract->SetInputData(given);
-    extract->SetCellList(keep);
-    extract->Update();
-    owned = vtkUnstructuredGrid::SafeDownCast(extract->GetOutput());
-    owned->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
-    owned->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+    vtkNew<vtkRemoveGhosts> remove;
+    remove->SetInputData(given);
+    remove->Update();
+    owned = vtkUnstructuredGrid::SafeDownCast(remove->GetOutputDataObject(0));
   }
   vtkSmartPointer<vtkUnstructuredGrid> source =
     vtkParaAdaptExchange::WithGlobalIds(owned, false, this->Controller);
