@@ -31,6 +31,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkXMLUtilities.h>
 #include <vtksys/Directory.hxx>
 #include <vtksys/SystemTools.hxx>
 
@@ -241,33 +242,6 @@ bool WriteGathered(
   return true;
 }
 
-/// `text` with the five XML special characters escaped, for an attribute.
-std::string XmlEscaped(const std::string& text)
-{
-  std::string out;
-  for (const char ch : text)
-    switch (ch)
-    {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += ch;
-    }
-  return out;
-}
 
 /// The .pvtu naming `pieces` (paths relative to the .pvtu it becomes), with
 /// the arrays of a piece as written by WritePiece, in `path` (a temporary:
@@ -304,7 +278,12 @@ bool WriteSummary(
          "Name=\"Points\" "
          "NumberOfComponents=\"3\"/>\n    </PPoints>\n";
   for (const std::string& piece : pieces)
-    xml << "    <Piece Source=\"" << XmlEscaped(piece) << "\"/>\n";
+  {
+    // The name as an attribute: &, <, > and quotes become entities.
+    xml << "    <Piece Source=\"";
+    vtkXMLUtilities::EncodeString(piece.c_str(), VTK_ENCODING_NONE, xml, VTK_ENCODING_NONE, 1);
+    xml << "\"/>\n";
+  }
   xml << "  </PUnstructuredGrid>\n</VTKFile>\n";
   std::ofstream file(path);
   file << xml.str();
