@@ -153,10 +153,7 @@ bool vtkCavityRemeshFilter::AdaptPiece(
   {
     // Under MPI the ids are of this rank's piece (global ids are named too
     // where the input has them): say which rank.
-    if (ranks > 1)
-      vtkErrorMacro(<< "rank " << this->Controller->GetLocalProcessId() << ": " << error);
-    else
-      vtkErrorMacro(<< error);
+    vtkErrorMacro(<< vtkParaAdaptExchange::OnRank(ranks > 1 ? this->Controller : nullptr, error));
     return false;
   }
   if (mesh.pointGlobalIds.empty())

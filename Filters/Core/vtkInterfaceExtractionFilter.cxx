@@ -329,23 +329,19 @@ int vtkInterfaceExtractionFilter::RequestData(
   options.deriveBoundaryTriangles = false;
   vtkDataArray* metric =
     source->GetPointData()->GetArray(vtkParaAdaptMeshConverter::MetricArrayName());
-  vtkInformation* selection = this->GetInputArrayInformation(0);
-  const std::string named = selection && selection->Has(vtkDataObject::FIELD_NAME())
-    ? selection->Get(vtkDataObject::FIELD_NAME())
-    : "";
+  const std::string named = vtkParaAdaptMeshConverter::SelectedArrayName(this, 0);
   if (!partition && source->GetNumberOfCells() > 0)
   {
     error = "no partition cell array" +
       (named.empty() || named == "None" ? std::string() : " '" + named + "'") +
       " (run MeshPartition first)";
   }
-  else if (partition && partition->GetNumberOfTuples() != source->GetNumberOfCells())
+  else if (partition)
   {
-    error = std::string("the partition array '") + (partition->GetName() ? partition->GetName() : "") +
-      "' has " + std::to_string(partition->GetNumberOfTuples()) + " values for " +
-      std::to_string(source->GetNumberOfCells()) + " cells: it must be a cell array";
+    error = vtkParaAdaptMeshConverter::ArraySizeError(
+      partition, "partition", source->GetNumberOfCells(), "cell");
   }
-  else
+  if (error.empty())
   {
     vtkParaAdaptMeshConverter::ToTetMesh(source, metric, options, mesh, error, &cellOfTet);
   }
@@ -372,9 +368,7 @@ int vtkInterfaceExtractionFilter::RequestData(
   }
   if (Exchange::AnyRank(!error.empty(), c))
   {
-    vtkErrorMacro(<< (error.empty() ? std::string("another rank failed")
-                                    : Exchange::RanksOf(c) > 1 ? "rank " + std::to_string(Exchange::RankOf(c)) + ": " + error
-                                                               : error));
+    vtkErrorMacro(<< (error.empty() ? std::string("another rank failed") : Exchange::OnRank(c, error)));
     return 0;
   }
   const std::vector<long long> tetIds =

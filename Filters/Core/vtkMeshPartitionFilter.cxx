@@ -78,11 +78,10 @@ std::string ReadWork(vtkDataArray* array, vtkUnstructuredGrid* input, const TetM
   {
     return "";
   }
-  if (array->GetNumberOfTuples() != cells)
+  const std::string size = vtkParaAdaptMeshConverter::ArraySizeError(array, "work", cells, "cell");
+  if (!size.empty())
   {
-    return std::string("the work array '") + (array->GetName() ? array->GetName() : "") +
-      "' has " + std::to_string(array->GetNumberOfTuples()) + " values for " +
-      std::to_string(cells) + " cells: it must be a cell array";
+    return size;
   }
   for (size_t t = 0; t < cellOfTet.size(); ++t)
   {
@@ -254,10 +253,7 @@ int vtkMeshPartitionFilter::RequestData(
     // mistake to report, not a reason to count every tet 1. The GUI's
     // "None (unit work)" (the XML's none_string) and "None" (what a proxy
     // sets when the input has no cell array to offer) choose unit work.
-    vtkInformation* selection = this->GetInputArrayInformation(0);
-    const std::string named = selection && selection->Has(vtkDataObject::FIELD_NAME())
-      ? selection->Get(vtkDataObject::FIELD_NAME())
-      : "";
+    const std::string named = vtkParaAdaptMeshConverter::SelectedArrayName(this, 0);
     if (!workArray && !named.empty() && named != "work" && named != "None" &&
       named != "None (unit work)" &&
       source->GetNumberOfCells() > 0)
@@ -268,8 +264,7 @@ int vtkMeshPartitionFilter::RequestData(
   if (all.Any(!error.empty()))
   {
     vtkErrorMacro(<< (error.empty() ? std::string("another rank failed")
-                                    : all.ranks > 1 ? "rank " + std::to_string(all.controller->GetLocalProcessId()) + ": " + error
-                                                    : error));
+                                    : vtkParaAdaptExchange::OnRank(all.controller, error)));
     return 0;
   }
   tetIds = vtkParaAdaptMeshConverter::GlobalIdsOfTets(source, cellOfTet, mesh);
@@ -324,8 +319,7 @@ int vtkMeshPartitionFilter::RequestData(
   if (all.Any(!error.empty()))
   {
     vtkErrorMacro(<< (error.empty() ? std::string("another rank failed")
-                                    : all.ranks > 1 ? "rank " + std::to_string(all.controller->GetLocalProcessId()) + ": " + error
-                                                    : error));
+                                    : vtkParaAdaptExchange::OnRank(all.controller, error)));
     return 0;
   }
   timer.Mark("cut");

@@ -69,6 +69,13 @@ std::vector<long long> vtkParaAdaptExchange::AllToAll(
   return received;
 }
 
+std::string vtkParaAdaptExchange::OnRank(
+  vtkMultiProcessController* controller, const std::string& message)
+{
+  return RanksOf(controller) > 1 ? "rank " + std::to_string(RankOf(controller)) + ": " + message
+                                 : message;
+}
+
 bool vtkParaAdaptExchange::AnyRank(bool flag, vtkMultiProcessController* controller)
 {
   int local = flag ? 1 : 0, global = local;

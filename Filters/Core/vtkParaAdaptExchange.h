@@ -101,6 +101,9 @@ public:
 
   /// This process's rank and the number of ranks; 0 and 1 without a controller.
   static int RankOf(vtkMultiProcessController* controller);
+  /// `message` prefixed by "rank r: " under MPI (ids in it are of that rank's
+  /// piece), as it is on one rank.
+  static std::string OnRank(vtkMultiProcessController* controller, const std::string& message);
   static int RanksOf(vtkMultiProcessController* controller);
 
   /// A rank chosen by a well-mixed hash of `key`: spreads keyed records evenly.

@@ -6,13 +6,16 @@
 #include "TetMesh.h"
 
 #include <vtkAOSDataArrayTemplate.h>
+#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
 #include <vtkDataArrayRange.h>
+#include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -492,4 +495,22 @@ void vtkParaAdaptMeshConverter::FromTetMesh(const TetMesh& mesh, vtkUnstructured
 std::string vtkParaAdaptMeshConverter::CellName(vtkUnstructuredGrid* input, vtkIdType c)
 {
   return ::CellName(input, c);
+}
+
+std::string vtkParaAdaptMeshConverter::SelectedArrayName(vtkAlgorithm* algorithm, int index)
+{
+  vtkInformation* selection = algorithm->GetInputArrayInformation(index);
+  return selection && selection->Has(vtkDataObject::FIELD_NAME())
+    ? selection->Get(vtkDataObject::FIELD_NAME())
+    : "";
+}
+
+std::string vtkParaAdaptMeshConverter::ArraySizeError(
+  vtkDataArray* array, const char* role, vtkIdType expected, const char* entity)
+{
+  if (array->GetNumberOfTuples() == expected)
+    return "";
+  return std::string("the ") + role + " array '" + (array->GetName() ? array->GetName() : "") +
+    "' has " + std::to_string(array->GetNumberOfTuples()) + " values for " +
+    std::to_string(expected) + " " + entity + "s: it must be a " + entity + " array";
 }

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkUnstructuredGrid;
 
@@ -57,6 +58,15 @@ public:
   /// "cell c" of `input` in an error message, with its global cell id when
   /// the input has them (under MPI c is the index in this rank's piece).
   static std::string CellName(vtkUnstructuredGrid* input, vtkIdType c);
+
+  /// The array name that input array `index` of `algorithm` selects ("" if
+  /// none), whether the input has it or not: the same on every rank.
+  static std::string SelectedArrayName(vtkAlgorithm* algorithm, int index);
+
+  /// "" if `array` has `expected` tuples, else an error naming it: the `role`
+  /// array must be a point or cell array (`entity` "point" or "cell").
+  static std::string ArraySizeError(
+    vtkDataArray* array, const char* role, vtkIdType expected, const char* entity);
 
   /**
    * Global ids for the parallel filters: the mesh's point global ids (its

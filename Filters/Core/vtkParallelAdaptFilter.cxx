@@ -457,12 +457,11 @@ int vtkParallelAdaptFilter::RequestData(
     ? 1
     : static_cast<int>(std::max<long long>(1, std::min<long long>(ranks * threads, tets)));
   // The metric's name, the same on every rank: an empty piece has no arrays.
-  std::string metricName = vtkParaAdaptMeshConverter::MetricArrayName();
-  if (metric && metric->GetName())
-    metricName = metric->GetName();
-  else if (vtkInformation* selection = this->GetInputArrayInformation(0))
-    if (selection->Has(vtkDataObject::FIELD_NAME()))
-      metricName = selection->Get(vtkDataObject::FIELD_NAME());
+  std::string metricName = metric && metric->GetName()
+    ? metric->GetName()
+    : vtkParaAdaptMeshConverter::SelectedArrayName(this, 0);
+  if (metricName.empty())
+    metricName = vtkParaAdaptMeshConverter::MetricArrayName();
   const int usableCores = UsableCores();
   if (threads > 1 && usableCores > 0 && usableCores < threads)
   {

@@ -62,11 +62,10 @@ int vtkSolutionMetricFilter::RequestData(
     error = std::string("the solution array '") + (solution->GetName() ? solution->GetName() : "") +
       "' has " + std::to_string(solution->GetNumberOfComponents()) + " components, not 1";
   }
-  else if (solution->GetNumberOfTuples() != input->GetNumberOfPoints())
+  else
   {
-    error = std::string("the solution array '") + (solution->GetName() ? solution->GetName() : "") +
-      "' has " + std::to_string(solution->GetNumberOfTuples()) + " values for " +
-      std::to_string(input->GetNumberOfPoints()) + " points: it must be a point array";
+    error = vtkParaAdaptMeshConverter::ArraySizeError(
+      solution, "solution", input->GetNumberOfPoints(), "point");
   }
   paraadapt::TetMesh mesh;
   std::vector<double> field;
