@@ -110,10 +110,10 @@ struct RingTriangulation
 /// Whether the two triangles (a, b, c) and (a, b, d) lie in one plane: exactly,
 /// or to the rounding of their coordinates. The points of a plane that is not
 /// axis-aligned are never exactly coplanar (their coordinates are rounded), and
-/// requiring it kept every surface swap off such planes: a rotated cube's worst
-/// tet fell from 0.61 to 0.29 (kernel test Remesher.ARotatedCube…). The swap then moves
-/// the surface by no more than that rounding; the validity of the new tets is
-/// still decided exactly (PlanShellSwap).
+/// requiring it kept every surface swap off such planes, and a rotated cube
+/// came out far worse than an aligned one (kernel test Remesher.ARotatedCube…).
+/// The swap then moves the surface by no more than that rounding; the
+/// validity of the new tets is still decided exactly (PlanShellSwap).
 bool CoplanarToRounding(const double* a, const double* b, const double* c, const double* d)
 {
   if (Orient3d(a, b, c, d) == 0)
