@@ -107,26 +107,6 @@ struct RingTriangulation
   }
 };
 
-/// Whether the two triangles (a, b, c) and (a, b, d) lie in one plane: exactly,
-/// or to the rounding of their coordinates. The points of a plane that is not
-/// axis-aligned are never exactly coplanar (their coordinates are rounded), and
-/// requiring it kept every surface swap off such planes, and a rotated cube
-/// came out far worse than an aligned one (kernel test Remesher.ARotatedCube…).
-/// The swap then moves the surface by no more than that rounding; the
-/// validity of the new tets is still decided exactly (PlanShellSwap).
-bool CoplanarToRounding(const double* a, const double* b, const double* c, const double* d)
-{
-  if (Orient3d(a, b, c, d) == 0)
-    return true;
-  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
-  const double det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-    u[2] * (v[0] * w[1] - v[1] * w[0]);
-  const auto norm = [](const double* x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
-  return std::fabs(det) <= 1e-12 * norm(u) * norm(v) * norm(w);
-}
-
 /// The best reconnection of the shell of ab without ab, in state.Change,
 /// if it beats the shell's worst quality (the ring closed by its ends).
 bool PlanShellSwap(RemeshState& state, RingTriangulation& solver, Index a, Index b,

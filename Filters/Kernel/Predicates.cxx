@@ -3,6 +3,8 @@
 // CGAL stays private to the kernel library: only this file sees it.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <cmath>
+
 namespace paraadapt
 {
 namespace
@@ -25,5 +27,18 @@ int Orient3d(const double* a, const double* b, const double* c, const double* d)
 bool Collinear(const double* a, const double* b, const double* c)
 {
   return CGAL::collinear(ToCgal(a), ToCgal(b), ToCgal(c));
+}
+
+bool CoplanarToRounding(const double* a, const double* b, const double* c, const double* d)
+{
+  if (Orient3d(a, b, c, d) == 0)
+    return true;
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+  const double det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+    u[2] * (v[0] * w[1] - v[1] * w[0]);
+  const auto norm = [](const double* x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
+  return std::fabs(det) <= 1e-12 * norm(u) * norm(v) * norm(w);
 }
 } // namespace paraadapt

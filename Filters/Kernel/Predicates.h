@@ -15,6 +15,16 @@ int Orient3d(const double* a, const double* b, const double* c, const double* d)
 
 /// Whether the double points a, b, c lie exactly on one line (exact).
 bool Collinear(const double* a, const double* b, const double* c);
+
+/**
+ * Whether the triangles (a, b, c) and (a, b, d) lie in one plane: exactly, or
+ * to the rounding of their coordinates (|det(b-a, c-a, d-a)| at most 1e-12
+ * times |b-a| |c-a| |d-a|). The points of a plane that is not axis-aligned
+ * are never exactly coplanar once rounded to doubles, and such a plane must
+ * still count as one surface patch. A classification, not an orientation:
+ * the validity of tets is always decided by Orient3d.
+ */
+bool CoplanarToRounding(const double* a, const double* b, const double* c, const double* d);
 } // namespace paraadapt
 
 #endif
