@@ -91,7 +91,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RidgeAngle" command="SetRidgeAngle" number_of_elements="1" default_values="45">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Dihedral angle (degrees) above which a surface edge is a ridge.</Documentation>
+        <Documentation>Dihedral angle (degrees) above which a surface edge is a ridge. Until curved surfaces are supported, an edge between two triangles that are not coplanar (to the rounding of their coordinates) is a ridge whatever its angle, so that the surface never leaves its input facets: the angle then changes nothing, except values near 0, which also make ridges of folds at the rounding level.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfPasses" command="SetNumberOfPasses" number_of_elements="1" default_values="12">
         <IntRangeDomain name="range" min="1" max="1000"/>

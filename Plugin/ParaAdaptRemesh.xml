@@ -7,8 +7,8 @@
         insertion), edge collapses, edge and face swaps and point smoothing, each a
         reconnection of a cavity checked with exact orientation predicates. Surface and
         volume are adapted in the same passes: points of a planar patch stay on it, ridge
-        points (dihedral angle above Ridge Angle, or a change of the triangles' ref) move
-        along their ridge, corners never move. Triangles with a negative ref (-1: the constrained faces
+        points (on a fold of the surface, or a change of the triangles' ref) move
+        along their ridge, corners never move: the surface never leaves its input facets. Triangles with a negative ref (-1: the constrained faces
         written by Interface Extraction; -2: the cuts of Parallel Adapt) and their points are left untouched. Under MPI each
         rank adapts its piece; faces between pieces are frozen. New points take the
         log-Euclidean interpolation of the input metric; the other point arrays are
@@ -52,7 +52,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RidgeAngle" command="SetRidgeAngle" number_of_elements="1" default_values="45">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Dihedral angle (degrees) above which a surface edge is a ridge.</Documentation>
+        <Documentation>Dihedral angle (degrees) above which a surface edge is a ridge. Until curved surfaces are supported, an edge between two triangles that are not coplanar (to the rounding of their coordinates) is a ridge whatever its angle, so that the surface never leaves its input facets: the angle then changes nothing, except values near 0, which also make ridges of folds at the rounding level.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfPasses" command="SetNumberOfPasses" number_of_elements="1" default_values="12">
         <IntRangeDomain name="range" min="1" max="1000"/>

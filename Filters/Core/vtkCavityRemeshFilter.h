@@ -6,8 +6,9 @@
  * swaps (surface edges of planar patches too) and point smoothing, all as
  * reconnections of a cavity checked with exact orientation predicates. The
  * surface is adapted in the same passes as the volume: points on a planar
- * patch stay on it, ridge points (dihedral angle above RidgeAngle, or a change
- * of `ref`) move along their ridge, corners stay.
+ * patch stay on it, ridge points (on a fold of the surface, or a change of
+ * `ref`) move along their ridge, corners stay: the surface never leaves its
+ * input facets.
  *
  * Constrained faces: triangles with `ref` -1 (as InterfaceExtraction writes
  * them) are never changed, nor their points. Under MPI each rank remeshes its
@@ -55,6 +56,8 @@ public:
   ///@}
   ///@{
   /// Dihedral angle (degrees) above which a surface edge is a ridge. Default 45.
+  /// Until curved surfaces are supported every fold is a ridge whatever its
+  /// angle (SurfaceFeatures.h), so only values near 0 change the output.
   vtkSetClampMacro(RidgeAngle, double, 0.0, 180.0);
   vtkGetMacro(RidgeAngle, double);
   ///@}

@@ -21,7 +21,7 @@ struct RemeshOptions
   double hmin = 0.0;        // smallest size asked of the metric (0 = no bound)
   double hmax = 0.0;        // largest size (0 = no bound)
   double gradation = 0.0;   // size growth per unit length, like Mmg's -hgrad (<= 1 = none)
-  double ridgeAngle = 45.0; // degrees: a dihedral angle above it makes a ridge
+  double ridgeAngle = 45.0; // degrees: a dihedral angle above it makes a ridge (so does any fold: SurfaceFeatures.h)
   int passes = 12;          // most passes of split, collapse, swap, smoothing
   bool insert = true;
   bool collapse = true;

@@ -26,6 +26,20 @@ void TriangleNormal(const TetMesh& mesh, const Index* v, double n[3])
     for (int k = 0; k < 3; ++k)
       n[k] /= len;
 }
+
+/// Whether two triangles sharing an edge lie in one plane (to rounding). A
+/// fold below the ridge angle is a ridge too: with planar patches only (no
+/// curved surface model yet), a point moved in the plane of one side, or
+/// collapsed across the fold, would leave the input surface (and change the
+/// volume of a region behind it; kernel test RemesherRandomCases).
+bool Coplanar(const TetMesh& mesh, const Index* s0, const Index* s1)
+{
+  const Index* d = s1;
+  while (*d == s0[0] || *d == s0[1] || *d == s0[2])
+    ++d;
+  return CoplanarToRounding(
+    mesh.PointPtr(s0[0]), mesh.PointPtr(s0[1]), mesh.PointPtr(s0[2]), mesh.PointPtr(*d));
+}
 } // namespace
 
 std::uint64_t SurfaceFeatures::Key(Index a, Index b)
@@ -85,7 +99,8 @@ void SurfaceFeatures::Build(const TetMesh& mesh, double ridgeAngleDegrees, bool 
         double n0[3], n1[3];
         TriangleNormal(mesh, mesh.Triangle(s0), n0);
         TriangleNormal(mesh, mesh.Triangle(s1), n1);
-        ridge = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] < cosLimit;
+        ridge = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] < cosLimit ||
+          !Coplanar(mesh, mesh.Triangle(s0), mesh.Triangle(s1));
       }
     }
     if (ridge)

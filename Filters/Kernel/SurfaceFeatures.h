@@ -25,8 +25,11 @@ enum class PointKind : unsigned char
 /**
  * Point kinds and the set of ridge edges. An edge is a ridge when its two
  * surface triangles carry different references, when their dihedral angle
- * (the angle between their normals) exceeds the ridge angle, or when it
- * borders other than two triangles (an open or non-manifold surface edge).
+ * (the angle between their normals) exceeds the ridge angle, when they are
+ * not coplanar (CoplanarToRounding: a fold of any angle, since there is no
+ * curved surface model yet and a point may only slide on a plane or a line),
+ * or when it borders other than two triangles (an open or non-manifold
+ * surface edge).
  * Built in O(triangles); the remesher keeps it up to date operation by
  * operation (split and collapse of ridge edges).
  */

@@ -595,6 +595,35 @@ TEST(Remesher, ABendInARidgeIsACornerAndThePatchKeepsItsArea)
   }
 }
 
+// A tent on the face z = 1: its centre lifted by 0.1, so the face folds by
+// about 11 degrees at the edges around it, below the ridge angle.
+// A fold of any angle is a ridge (SurfaceFeatures.h): the apex is a corner
+// and stays, and the volume under the tent is kept, whether the metric
+// refines or coarsens. Before, the apex and the fold points slid in the
+// plane of one side: the apex moved, and the volume changed by -0.07 % at
+// size 0.1 and +0.14 % at size 0.5.
+TEST(Remesher, AFoldBelowTheRidgeAngleIsKept)
+{
+  for (const double size : { 0.1, 0.5 })
+  {
+    TetMesh mesh = MakeCubeMesh(2);
+    const Index apex = 1 + 3 * (1 + 3 * 2); // point (1, 1, 2) of the 3^3 grid
+    ASSERT_EQ(mesh.Point(apex), (Point3{ 0.5, 0.5, 1.0 }));
+    mesh.coords[3 * apex + 2] = 1.1;
+    const double volume = paraadapt_test::TotalVolume(mesh);
+    ASSERT_NEAR(volume, 1.0 + 0.1 * 0.75 / 3.0, 1e-12); // its star covers 3/4 of the face
+    SetUniformMetric(mesh, size);
+    const RemeshResult result = Remesh(mesh);
+    ASSERT_TRUE(result.ok) << result.error;
+    EXPECT_TRUE(Report(mesh).IsValid());
+    EXPECT_NEAR(paraadapt_test::TotalVolume(mesh), volume, 1e-12) << "size " << size;
+    bool found = false;
+    for (Index p = 0; p < mesh.NumberOfPoints() && !found; ++p)
+      found = mesh.Point(p) == Point3{ 0.5, 0.5, 1.1 };
+    EXPECT_TRUE(found) << "size " << size << ": the apex moved or went";
+  }
+}
+
 // A cube turned about an oblique axis: its faces are planes whose points are
 // coplanar only to rounding. Surface swaps must still happen there (they
 // needed exact coplanarity, and the worst tet fell from 0.61 to 0.25), and
