@@ -4,6 +4,7 @@
 #include "Predicates.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -419,6 +420,8 @@ void ConformityCandidates::Append(const ConformityCandidates& o)
 ConformityReport EvaluateConformity(
   const TetMesh& mesh, const std::vector<char>* mayBeShared, ConformityCandidates* candidates)
 {
+  if (mesh.NumberOfPoints() > 0 && !mesh.HasMetric())
+    throw std::invalid_argument("EvaluateConformity: the mesh has no metric");
   ConformityCandidates unused;
   PieceEvaluator piece(mesh, mayBeShared, candidates ? candidates : &unused);
   ConformityReport report;

@@ -85,7 +85,8 @@ struct ConformityCandidates
 
 /**
  * Evaluates the report on one mesh (or one piece of a distributed mesh).
- * The mesh must carry a metric. Tets and triangles holes are skipped.
+ * The mesh must carry a metric (std::invalid_argument if not). Tet and
+ * triangle holes are skipped.
  *
  * With `mayBeShared` null, every entity is counted here. Otherwise
  * `mayBeShared[p]` flags points that other pieces may hold too; points, edges
