@@ -1,5 +1,5 @@
-// Random remesher cases for the kernel tests: boxes stretched, turned and
-// with their points shaken (sometimes their face points too, across the
+// Random remesher cases for the kernel tests: boxes (or L-shapes, or one
+// layer of cells) stretched, turned and with their points shaken (sometimes their face points too, across the
 // face: a folded boundary); one or two regions, with nothing, plain or
 // constrained triangles between them; constrained boundary patches; a smooth
 // random anisotropic metric (sizes and axes varying in space, aspect up to
@@ -236,6 +236,37 @@ inline RandomCase MakeRandomCase(unsigned seed, bool constrainedPatches = true)
       if (ref == face || ref == other)
         ref = ConstrainedFaceRef;
     what << ", constrained faces " << face << " " << other;
+  }
+  // The domain: the cube, an L (the cells beyond x, y, z = 0.5 removed: a
+  // reentrant corner and reentrant ridges) or one layer of cells (z < 1/n:
+  // every tet on the boundary).
+  // Drawn from its own generator, so that the cases of cubes stay as they
+  // were before there were other shapes.
+  std::mt19937 shapeRng(seed * 2654435761u + 1u);
+  const int shape = n >= 2 ? std::discrete_distribution<int>({ 6.0, 2.5, 1.5 })(shapeRng) : 0;
+  if (shape > 0)
+  {
+    const auto removed = [&](const Point3& c)
+    { return shape == 1 ? c[0] > 0.5 && c[1] > 0.5 && c[2] > 0.5 : c[2] > 1.0 / n; };
+    for (Index t = 0; t < mesh.TetCapacity(); ++t)
+      if (mesh.IsTetAlive(t) && removed(Centroid(mesh, t)))
+        mesh.RemoveTet(t);
+    for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    {
+      if (!mesh.IsTriangleAlive(s))
+        continue;
+      Point3 c{ 0, 0, 0 };
+      for (int k = 0; k < 3; ++k)
+        for (int d = 0; d < 3; ++d)
+          c[d] += mesh.PointPtr(mesh.Triangle(s)[k])[d] / 3.0;
+      if (removed(c))
+        mesh.RemoveTriangle(s);
+    }
+    // The new boundary gets triangles of ref 0, as Remesh would give it, so
+    // that a frozen surface can be compared with the input's triangles.
+    mesh.BuildAdjacency();
+    mesh.AddMissingBoundaryTriangles(0);
+    what << (shape == 1 ? ", L-shaped" : ", one layer");
   }
   // The box: stretched, then turned.
   RandomMetricField field;

@@ -20,8 +20,9 @@ using namespace paraadapt_test;
 namespace
 {
 /// The union of the pieces, points matched by their exact coordinates, with
-/// their metric, each tet's reference and each surface triangle (non-negative reference)
-/// once.
+/// their metric, each tet's reference and each triangle but the loop's cuts
+/// once (a constrained one may be on the boundary: the L-shaped cases have
+/// their region interface there).
 TetMesh Stitch(const std::vector<TetMesh>& pieces)
 {
   TetMesh out;
@@ -50,7 +51,7 @@ TetMesh Stitch(const std::vector<TetMesh>& pieces)
         out.tetRefs[added] = piece.tetRefs[t];
       }
     for (Index s = 0; s < piece.TriangleCapacity(); ++s)
-      if (piece.IsTriangleAlive(s) && piece.triRefs[s] >= 0)
+      if (piece.IsTriangleAlive(s) && piece.triRefs[s] != CutFaceRef)
       {
         const Index* v = piece.Triangle(s);
         std::array<Index, 3> key{ local[v[0]], local[v[1]], local[v[2]] };
