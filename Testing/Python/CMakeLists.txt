@@ -84,6 +84,13 @@ foreach(ranks 1 2)
     RANKS ${ranks}
     ARGS ${plugin} "${data}/cube-linear-00.mesh" cube-linear 1000 90)
 endforeach()
+# Scattered pieces: a shaken 4^3 cube's cells dealt to 2 ranks at random (one
+# by one or in clusters), six seeds; CavityRemesh, then ParallelAdapt from the
+# same pieces, must give a valid union that tiles the cube once. By hand,
+# more seeds and larger cubes: 30 seeds of a 6^3 cube pass on 2 ranks.
+paraadapt_add_pvbatch_test(Pvbatch.RandomPieces.2ranks TestRandomPieces.py RANKS 2
+  ARGS ${plugin} 6 4 "${out}/RandomPieces")
+set_tests_properties(Pvbatch.RandomPieces.2ranks PROPERTIES TIMEOUT 300)
 # The level loop streamed to a .pvtu: 1 rank x 2 threads records its per-level
 # figures, 2 ranks x 1 thread must give the same. One adaptation of the 162-tet
 # UGAWG cube to complexity 4000 (a one-shot refinement: 70 % unit edges is
