@@ -25,6 +25,11 @@ bool Collinear(const double* a, const double* b, const double* c);
  * the validity of tets is always decided by Orient3d.
  */
 bool CoplanarToRounding(const double* a, const double* b, const double* c, const double* d);
+
+/// Whether a, b, c lie on one line: exactly, or to the rounding of their
+/// coordinates (|(b-a) x (c-a)| at most 1e-12 |b-a| |c-a|), for the same reason
+/// and with the same use as CoplanarToRounding: the edges of a turned box.
+bool CollinearToRounding(const double* a, const double* b, const double* c);
 } // namespace paraadapt
 
 #endif

@@ -118,14 +118,15 @@ void SurfaceFeatures::Build(const TetMesh& mesh, double ridgeAngleDegrees, bool 
     i = j;
   }
   // A point on two ridge edges is a ridge point only where they continue one
-  // line (exactly): at a bend of the ridge it is a corner, or moving it along
-  // one edge would change the ridge and the surfaces it bounds.
+  // line (to rounding: the edges of a turned box): at a bend of the ridge it
+  // is a corner, or moving it along one edge would change the ridge and the
+  // surfaces it bounds.
   for (Index p = 0; p < np; ++p)
   {
     if (this->Kinds[p] != PointKind::Surface || ridgeCount[p] == 0)
       continue;
     const bool straight = ridgeCount[p] == 2 &&
-      Collinear(mesh.PointPtr(ridgeEnds[2 * std::size_t(p)]), mesh.PointPtr(p),
+      CollinearToRounding(mesh.PointPtr(ridgeEnds[2 * std::size_t(p)]), mesh.PointPtr(p),
         mesh.PointPtr(ridgeEnds[2 * std::size_t(p) + 1]));
     this->Kinds[p] = straight ? PointKind::Ridge : PointKind::Corner;
   }

@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <set>
 
 using namespace paraadapt;
@@ -672,6 +673,48 @@ TEST(Remesher, ARotatedCubeAdaptsAsWellAsAnAlignedOne)
     }
   }
   EXPECT_LT(worst, 1e-12);
+}
+
+// A turned cube of 6^3 cells coarsened to size 0.5: its edges' lines hold
+// only to rounding, and their inner points must still count as ridge points
+// (SurfaceFeatures), which may go: 12 are left, one an edge. As corners
+// (exact collinearity), 53 of the 60 stayed.
+TEST(Remesher, ATurnedCubeCoarsensAlongItsEdges)
+{
+  TetMesh mesh = MakeCubeMesh(6);
+  std::mt19937 rng(11);
+  const paraadapt_test::Mat3 r = paraadapt_test::RandomRotation(rng);
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    const Point3 x = mesh.Point(p);
+    for (int i = 0; i < 3; ++i)
+      mesh.coords[3 * p + i] = r[i][0] * x[0] + r[i][1] * x[1] + r[i][2] * x[2];
+  }
+  // Points on two of the cube's face planes (in its own frame), corners aside.
+  const auto onEdges = [&r](const TetMesh& m)
+  {
+    int count = 0;
+    for (Index p = 0; p < m.NumberOfPoints(); ++p)
+    {
+      int planes = 0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double* x = m.PointPtr(p);
+        const double u = r[0][a] * x[0] + r[1][a] * x[1] + r[2][a] * x[2];
+        planes += std::fabs(u) < 1e-9 || std::fabs(u - 1.0) < 1e-9;
+      }
+      count += planes == 2;
+    }
+    return count;
+  };
+  ASSERT_EQ(onEdges(mesh), 60);
+  SetUniformMetric(mesh, 0.5);
+  const double volume = TotalVolume(mesh);
+  const RemeshResult result = Remesh(mesh);
+  ASSERT_TRUE(result.ok) << result.error;
+  EXPECT_TRUE(Report(mesh).IsValid());
+  EXPECT_NEAR(TotalVolume(mesh), volume, 1e-12);
+  EXPECT_LT(onEdges(mesh), 30) << "on the edges: " << onEdges(mesh);
 }
 
 // Two regions (tet refs 1 for x < 0.5, 2 beyond) and no triangle between

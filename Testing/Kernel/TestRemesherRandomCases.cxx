@@ -5,11 +5,14 @@
 //
 // PARAADAPT_RANDOM_CASES=N (default 16) and PARAADAPT_RANDOM_FIRST=K (default
 // 0) choose the seeds, so that a long run (hundreds of cases) can be made by
-// hand and a failing seed replayed alone.
+// hand and a failing seed replayed alone; PARAADAPT_RANDOM_REPORT prints
+// each case's figures (in its own metric).
 #include "ConformityReport.h"
 #include "RandomCases.h"
 
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 using namespace paraadapt;
 using namespace paraadapt_test;
@@ -32,6 +35,11 @@ TEST(RemesherRandomCases, EveryCaseEndsValidWithItsVolumesAndConstraintsKept)
     ASSERT_TRUE(result.ok) << result.error;
     const ConformityReport report = EvaluateConformity(mesh, nullptr, nullptr);
     ASSERT_TRUE(report.IsValid()) << report.Format();
+    if (std::getenv("PARAADAPT_RANDOM_REPORT")) // one line per case, for surveys by hand
+      std::printf("%s\n  -> %lld tets, unit %.2f %%, lengths %.3f-%.3f, min q %.4f\n",
+        c.what.c_str(), static_cast<long long>(mesh.NumberOfTets()),
+        100.0 * double(report.lengthUnit) / double(std::max<std::int64_t>(report.edges, 1)),
+        report.lengthMin, report.lengthMax, report.qualityMin);
     const std::map<int, double> after = RegionVolumes(mesh);
     ASSERT_EQ(after.size(), volumes.size());
     for (const auto& [ref, volume] : volumes)
