@@ -1,16 +1,22 @@
 // Helpers shared by the kernel tests: random rotations and metrics from them,
-// and analytic metrics set on a mesh.
+// analytic metrics set on a mesh, and the union of the loop's pieces.
 #ifndef KernelTestUtilities_h
 #define KernelTestUtilities_h
 
 #include "AnalyticMetric.h"
+#include "Interface.h"
+#include "LevelAdapt.h"
 #include "Metric.h"
 #include "TetMesh.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <random>
+#include <set>
+#include <vector>
 
 namespace paraadapt_test
 {
@@ -71,6 +77,70 @@ inline paraadapt::Point3 Centroid(const paraadapt::TetMesh& mesh, paraadapt::Ind
     for (int d = 0; d < 3; ++d)
       c[d] += 0.25 * mesh.PointPtr(mesh.Tet(t)[k])[d];
   return c;
+}
+/// The union of the finished pieces of the parallel loop, their points
+/// matched by exact coordinates (not by the global ids under test), with
+/// their metric, each tet's reference and the surface triangles (reference
+/// >= 0). With `keepConstrained`, the ConstrainedFaceRef triangles too, each
+/// face once (the faces against finished pieces are in both pieces). Adjacency
+/// built.
+inline paraadapt::TetMesh StitchByCoordinates(
+  const std::vector<paraadapt::TetMesh>& pieces, bool keepConstrained = false)
+{
+  using paraadapt::Index;
+  paraadapt::TetMesh out;
+  std::map<paraadapt::Point3, Index> id;
+  std::set<std::array<Index, 3>> constrained;
+  for (const paraadapt::TetMesh& piece : pieces)
+  {
+    std::vector<Index> local(piece.NumberOfPoints());
+    for (Index p = 0; p < piece.NumberOfPoints(); ++p)
+    {
+      const auto it = id.emplace(piece.Point(p), out.NumberOfPoints());
+      if (it.second)
+      {
+        out.coords.insert(
+          out.coords.end(), piece.coords.begin() + 3 * p, piece.coords.begin() + 3 * p + 3);
+        out.metric.insert(
+          out.metric.end(), piece.metric.begin() + 6 * p, piece.metric.begin() + 6 * p + 6);
+      }
+      local[p] = it.first->second;
+    }
+    for (Index t = 0; t < piece.TetCapacity(); ++t)
+      if (piece.IsTetAlive(t))
+      {
+        const Index* v = piece.Tet(t);
+        const Index added = out.AddTet(local[v[0]], local[v[1]], local[v[2]], local[v[3]]);
+        out.tetRefs[added] = piece.tetRefs[t];
+      }
+    for (Index s = 0; s < piece.TriangleCapacity(); ++s)
+    {
+      const int ref = piece.IsTriangleAlive(s) ? piece.triRefs[s] : -9;
+      const bool isConstrained = keepConstrained && ref == paraadapt::ConstrainedFaceRef;
+      if (ref < 0 && !isConstrained)
+        continue;
+      const Index* v = piece.Triangle(s);
+      std::array<Index, 3> key{ local[v[0]], local[v[1]], local[v[2]] };
+      std::sort(key.begin(), key.end());
+      if (!isConstrained || constrained.insert(key).second)
+        out.AddTriangle(local[v[0]], local[v[1]], local[v[2]], ref);
+    }
+  }
+  out.BuildAdjacency();
+  return out;
+}
+/// AdaptInLevels with a sink that keeps every finished piece (in `pieces`).
+inline paraadapt::LevelAdaptResult AdaptKeepingPieces(paraadapt::TetMesh& mesh,
+  const paraadapt::LevelAdaptOptions& options, std::vector<paraadapt::TetMesh>& pieces)
+{
+  std::mutex mutex;
+  return paraadapt::AdaptInLevels(mesh, options,
+    [&](paraadapt::TetMesh& piece, int, int)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      pieces.push_back(std::move(piece));
+      return true;
+    });
 }
 } // namespace paraadapt_test
 

@@ -15,7 +15,6 @@
 
 #include <cstring>
 #include <map>
-#include <mutex>
 #include <set>
 
 using namespace paraadapt;
@@ -38,43 +37,7 @@ int CountRef(const TetMesh& mesh, int ref)
   return n;
 }
 
-/// The union of the pieces, points matched by their exact coordinates, with
-/// their surface (non-negative) triangles only: independent of the global ids.
-TetMesh StitchByCoordinates(const std::vector<TetMesh>& pieces)
-{
-  TetMesh out;
-  std::map<Point3, Index> id;
-  for (const TetMesh& piece : pieces)
-  {
-    std::vector<Index> local(piece.NumberOfPoints());
-    for (Index p = 0; p < piece.NumberOfPoints(); ++p)
-    {
-      const auto it = id.emplace(piece.Point(p), out.NumberOfPoints());
-      if (it.second)
-      {
-        out.coords.insert(
-          out.coords.end(), piece.coords.begin() + 3 * p, piece.coords.begin() + 3 * p + 3);
-        out.metric.insert(
-          out.metric.end(), piece.metric.begin() + 6 * p, piece.metric.begin() + 6 * p + 6);
-      }
-      local[p] = it.first->second;
-    }
-    for (Index t = 0; t < piece.TetCapacity(); ++t)
-      if (piece.IsTetAlive(t))
-      {
-        const Index* v = piece.Tet(t);
-        out.AddTet(local[v[0]], local[v[1]], local[v[2]], local[v[3]]);
-      }
-    for (Index s = 0; s < piece.TriangleCapacity(); ++s)
-      if (piece.IsTriangleAlive(s) && piece.triRefs[s] >= 0)
-      {
-        const Index* v = piece.Triangle(s);
-        out.AddTriangle(local[v[0]], local[v[1]], local[v[2]], piece.triRefs[s]);
-      }
-  }
-  out.BuildAdjacency();
-  return out;
-}
+using paraadapt_test::StitchByCoordinates;
 
 struct LoopRun
 {
@@ -93,14 +56,7 @@ LoopRun AdaptCube(int n, double h, int parts, int threads, double minTets = 50.0
   options.threads = threads;
   options.minTetsPerPart = minTets;
   LoopRun run;
-  std::mutex mutex;
-  run.result = AdaptInLevels(mesh, options,
-    [&](TetMesh& piece, int, int)
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      run.pieces.push_back(std::move(piece));
-      return true;
-    });
+  run.result = paraadapt_test::AdaptKeepingPieces(mesh, options, run.pieces);
   return run;
 }
 /// The two halves x < 0.5 and x >= 0.5 (by each tet's first vertex) of `mesh`.
@@ -362,14 +318,7 @@ TEST(LevelAdapt, FrozenCutsLeaveNoDegenerateEdgeInAStrongAnisotropicStep)
   options.threads = 2;
   options.minTetsPerPart = 1000.0;
   std::vector<TetMesh> pieces;
-  std::mutex mutex;
-  const LevelAdaptResult result = AdaptInLevels(mesh, options,
-    [&](TetMesh& piece, int, int)
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      pieces.push_back(std::move(piece));
-      return true;
-    });
+  const LevelAdaptResult result = paraadapt_test::AdaptKeepingPieces(mesh, options, pieces);
   ASSERT_TRUE(result.ok) << result.error;
   TetMesh all = StitchByCoordinates(pieces);
   SetAnalyticMetric(all, AnalyticMetricKind::CubeLinear, scale);

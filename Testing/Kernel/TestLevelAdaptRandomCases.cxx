@@ -12,58 +12,10 @@
 
 #include <gtest/gtest.h>
 
-#include <mutex>
+#include <vector>
 
 using namespace paraadapt;
 using namespace paraadapt_test;
-
-namespace
-{
-/// The union of the pieces, points matched by their exact coordinates, with
-/// their metric, each tet's reference and each triangle but the loop's cuts
-/// once (a constrained one may be on the boundary: the L-shaped cases have
-/// their region interface there).
-TetMesh Stitch(const std::vector<TetMesh>& pieces)
-{
-  TetMesh out;
-  std::map<Point3, Index> id;
-  std::set<std::array<Index, 3>> triangles;
-  for (const TetMesh& piece : pieces)
-  {
-    std::vector<Index> local(piece.NumberOfPoints());
-    for (Index p = 0; p < piece.NumberOfPoints(); ++p)
-    {
-      const auto it = id.emplace(piece.Point(p), out.NumberOfPoints());
-      if (it.second)
-      {
-        out.coords.insert(
-          out.coords.end(), piece.coords.begin() + 3 * p, piece.coords.begin() + 3 * p + 3);
-        out.metric.insert(
-          out.metric.end(), piece.metric.begin() + 6 * p, piece.metric.begin() + 6 * p + 6);
-      }
-      local[p] = it.first->second;
-    }
-    for (Index t = 0; t < piece.TetCapacity(); ++t)
-      if (piece.IsTetAlive(t))
-      {
-        const Index* v = piece.Tet(t);
-        const Index added = out.AddTet(local[v[0]], local[v[1]], local[v[2]], local[v[3]]);
-        out.tetRefs[added] = piece.tetRefs[t];
-      }
-    for (Index s = 0; s < piece.TriangleCapacity(); ++s)
-      if (piece.IsTriangleAlive(s) && piece.triRefs[s] != CutFaceRef)
-      {
-        const Index* v = piece.Triangle(s);
-        std::array<Index, 3> key{ local[v[0]], local[v[1]], local[v[2]] };
-        std::sort(key.begin(), key.end());
-        if (triangles.insert(key).second)
-          out.AddTriangle(local[v[0]], local[v[1]], local[v[2]], piece.triRefs[s]);
-      }
-  }
-  out.BuildAdjacency();
-  return out;
-}
-} // namespace
 
 TEST(LevelAdaptRandomCases, ThePiecesOfEveryCaseFormOneValidMeshWithItsVolumes)
 {
@@ -87,17 +39,12 @@ TEST(LevelAdaptRandomCases, ThePiecesOfEveryCaseFormOneValidMeshWithItsVolumes)
     mesh.BuildAdjacency();
     const std::map<int, double> volumes = RegionVolumes(mesh);
     std::vector<TetMesh> pieces;
-    std::mutex mutex;
-    const LevelAdaptResult result = AdaptInLevels(mesh, options,
-      [&](TetMesh& piece, int, int)
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        pieces.push_back(std::move(piece));
-        return true;
-      });
+    const LevelAdaptResult result = AdaptKeepingPieces(mesh, options, pieces);
     ASSERT_TRUE(result.ok) << result.error;
     multiLevel += result.levels.size() >= 2;
-    const TetMesh all = Stitch(pieces);
+    // The constrained triangles too: an L puts part of the region interface
+    // on the boundary.
+    const TetMesh all = StitchByCoordinates(pieces, true);
     EXPECT_EQ(all.NumberOfTets(), result.finishedTets);
     const ConformityReport report = EvaluateConformity(all, nullptr, nullptr);
     ASSERT_TRUE(report.IsValid()) << report.Format();
