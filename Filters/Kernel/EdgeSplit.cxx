@@ -268,10 +268,11 @@ const std::vector<Index>& CavityPoints(RemeshState& state)
 }
 
 /// Splits the edge ab of tet t at its metric midpoint: by the Delaunay
-/// cavity in the volume, by the shell on the surface. `tooClose` tells a
-/// refusal that depends on the shell of ab alone; a refusal for a poor ball
-/// is noted with its cavity (state.PoorBallRefused).
-bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
+/// cavity in the volume, by the shell on the surface. `shellRefused` tells a
+/// refusal that depends on the shell of ab alone (a point too close, or a
+/// refused bisection); a refusal for a poor ball is noted with its cavity
+/// (state.PoorBallRefused).
+bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& shellRefused)
 {
   TetMesh& mesh = state.Mesh;
   Point3 p = MetricMidpoint(state, a, b);
@@ -280,7 +281,7 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
   Index q = InvalidIndex;
   SplitShell shell;
   const bool shellRead = ReadSplitShell(state, a, b, t, shell);
-  tooClose = !shellRead || TooClose(state, shell, p, m);
+  bool tooClose = !shellRead || TooClose(state, shell, p, m);
   // A vertex of the shell near the midpoint (an anisotropic shell is often
   // flat around its edge) refuses the split, and a long edge then stays; a
   // point a little to either side may be far enough from it. Only on edges
@@ -317,6 +318,7 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
   }
   if (tooClose && shellRead && state.Options.verbosity >= 3 && state.Options.log)
     *state.Options.log << "split refused: too close\n";
+  shellRefused = tooClose;
   if (tooClose)
     return false;
   CavityState result = state.Options.delaunayInsertion
@@ -343,10 +345,17 @@ bool SplitEdge(RemeshState& state, Index a, Index b, Index t, bool& tooClose)
   }
   if (close != InvalidIndex)
     return false; // the close vertex is only allowed with the Delaunay cavity
-  if (result == CavityState::OnSurface && BisectShell(state, a, b, t, p, m, hint))
+  if (result == CavityState::OnSurface)
   {
-    ++state.Counts.surfaceSplits;
-    return true;
+    if (BisectShell(state, a, b, t, p, m, hint))
+    {
+      ++state.Counts.surfaceSplits;
+      return true;
+    }
+    // The bisection sees the shell of ab and the midpoint alone, as "too
+    // close" does: it was asked again in every sweep of every pass (the same
+    // edge up to 30 times in a random case of 16 000 tets).
+    shellRefused = true;
   }
   if (state.Options.verbosity >= 3 && state.Options.log)
     *state.Options.log << "split refused: " << CavityStateName(result) << "\n";
@@ -400,12 +409,12 @@ std::int64_t SplitLongEdges(RemeshState& state)
     {
       a = v[TetEdges[candidates[i].second][0]];
       b = v[TetEdges[candidates[i].second][1]];
-      // "Too close" sees the shell of ab only: not asked again until it changes.
+      // Refusals that see the shell of ab only: not asked again until it changes.
       if (state.KnownRefused(state.SplitRefused, a, b) || state.PoorBallKnown(a, b))
         continue;
-      bool tooClose = false;
-      done = SplitEdge(state, a, b, t, tooClose);
-      if (tooClose)
+      bool shellRefused = false;
+      done = SplitEdge(state, a, b, t, shellRefused);
+      if (shellRefused)
         state.NoteRefused(state.SplitRefused, a, b);
     }
     if (!done)
