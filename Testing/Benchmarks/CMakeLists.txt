@@ -49,6 +49,13 @@ paraadapt_add_bench_smoke(LevelSpread "^[0-9]+ of 5 settings meet the goals$" en
   LEVEL_BENCH=$<TARGET_FILE:BenchLevelAdapt> LEVEL_COMPLEXITY=2000 LEVEL_PARTS=4
   LEVEL_MIN_TETS=1000 ${CMAKE_CURRENT_SOURCE_DIR}/remesh_spread.sh
   ${CMAKE_CURRENT_SOURCE_DIR}/level_adapt_case.sh polar-2 ${bench_mesh} 1)
+# The random-case survey over the kernel test's 16 seeds (the test target is
+# there whenever the kernel tests are).
+if(TARGET KernelTestRemesherRandomCases)
+  paraadapt_add_bench_smoke(RandomCaseSurvey "^all +16 +[0-9.]+ +[0-9.]+ +[0-9.]+ "
+    ${CMAKE_CURRENT_SOURCE_DIR}/random_case_survey.sh $<TARGET_FILE:KernelTestRemesherRandomCases>
+    0 16)
+endif()
 paraadapt_add_bench_smoke(ExtractParts "^\\| 1024 \\| .* \\| yes \\|$" $<TARGET_FILE:BenchExtractParts> 12 1)
 paraadapt_add_bench_smoke(WorstTets "^  edge lengths: 0-1 " $<TARGET_FILE:BenchWorstTets>
   cube-linear ${bench_mesh} 2)
