@@ -4,10 +4,10 @@
 #include "Predicates.h"
 
 #include <algorithm>
-#include <stdexcept>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <stdexcept>
 #include <tuple>
 
 namespace paraadapt

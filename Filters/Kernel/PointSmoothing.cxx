@@ -203,6 +203,24 @@ void PutBack(RemeshState& state, Index p, const Point3& old, const SymTensor& ol
   state.MetricChanged(p);
 }
 
+/// The points sharing a tet of `ball` with p, each once, in `neighbours`.
+void BallNeighbours(
+  RemeshState& state, Index p, const std::vector<Index>& ball, std::vector<Index>& neighbours)
+{
+  const std::uint32_t seen = state.NextPointStamp();
+  neighbours.clear();
+  for (const Index t : ball)
+  {
+    const Index* v = state.Mesh.Tet(t);
+    for (int k = 0; k < 4; ++k)
+      if (v[k] != p && state.PointMark[v[k]] != seen)
+      {
+        state.PointMark[v[k]] = seen;
+        neighbours.push_back(v[k]);
+      }
+  }
+}
+
 bool Smooth(RemeshState& state, Index p)
 {
   TetMesh& mesh = state.Mesh;
@@ -217,20 +235,9 @@ bool Smooth(RemeshState& state, Index p)
   for (const Index t : ball)
     oldWorst = std::min(oldWorst, state.TetQualityCubed(t));
   // Neighbours, and the feature direction for surface and ridge points.
-  const std::uint32_t seen = state.NextPointStamp();
   std::vector<Index>& neighbours = state.PointsA;
-  neighbours.clear();
+  BallNeighbours(state, p, ball, neighbours);
   const double* x = mesh.PointPtr(p);
-  for (const Index t : ball)
-  {
-    const Index* v = mesh.Tet(t);
-    for (int k = 0; k < 4; ++k)
-      if (v[k] != p && state.PointMark[v[k]] != seen)
-      {
-        state.PointMark[v[k]] = seen;
-        neighbours.push_back(v[k]);
-      }
-  }
   double feature[3];
   if (!FeatureDirection(state, p, kind, ball, feature) || neighbours.empty())
     return false;
@@ -326,7 +333,6 @@ bool ClimbWorstQuality(RemeshState& state, Index p)
   double* x = mesh.coords.data() + 3 * std::size_t(p);
   Index worstTet = InvalidIndex;
   double oldWorst = 8.0;
-  double shortest = std::numeric_limits<double>::infinity();
   for (const Index t : ball)
   {
     const double q3 = state.TetQualityCubed(t);
@@ -335,15 +341,17 @@ bool ClimbWorstQuality(RemeshState& state, Index p)
       oldWorst = q3;
       worstTet = t;
     }
-    const Index* v = mesh.Tet(t);
-    for (int k = 0; k < 4; ++k)
-      if (v[k] != p)
-      {
-        const double* y = mesh.PointPtr(v[k]);
-        const double d2 = (y[0] - x[0]) * (y[0] - x[0]) + (y[1] - x[1]) * (y[1] - x[1]) +
-          (y[2] - x[2]) * (y[2] - x[2]);
-        shortest = std::min(shortest, d2);
-      }
+  }
+  // The point's edges, and the shortest of them (the scale of the steps).
+  std::vector<Index>& neighbours = state.PointsA;
+  BallNeighbours(state, p, ball, neighbours);
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const Index n : neighbours)
+  {
+    const double* y = mesh.PointPtr(n);
+    const double d2 = (y[0] - x[0]) * (y[0] - x[0]) + (y[1] - x[1]) * (y[1] - x[1]) +
+      (y[2] - x[2]) * (y[2] - x[2]);
+    shortest = std::min(shortest, d2);
   }
   if (worstTet == InvalidIndex || !(shortest > 0))
     return false;
@@ -369,20 +377,6 @@ bool ClimbWorstQuality(RemeshState& state, Index p)
     std::sqrt(gradient[0] * gradient[0] + gradient[1] * gradient[1] + gradient[2] * gradient[2]);
   if (!(norm > 0) || !std::isfinite(norm))
     return false;
-  // The point's edges.
-  std::vector<Index>& neighbours = state.PointsA;
-  neighbours.clear();
-  const std::uint32_t seen = state.NextPointStamp();
-  for (const Index t : ball)
-    for (int k = 0; k < 4; ++k)
-    {
-      const Index y = mesh.Tet(t)[k];
-      if (y != p && state.PointMark[y] != seen)
-      {
-        state.PointMark[y] = seen;
-        neighbours.push_back(y);
-      }
-    }
   // A climb may not take the point's worst edge further from unit length,
   // nor leave fewer of its edges in the unit range [collapseLength,
   // splitLength]: the climb is for the worst tet, not bought with lengths.

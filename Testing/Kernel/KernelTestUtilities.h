@@ -115,7 +115,9 @@ inline paraadapt::TetMesh StitchByCoordinates(
       }
     for (Index s = 0; s < piece.TriangleCapacity(); ++s)
     {
-      const int ref = piece.IsTriangleAlive(s) ? piece.triRefs[s] : -9;
+      if (!piece.IsTriangleAlive(s))
+        continue;
+      const int ref = piece.triRefs[s];
       const bool isConstrained = keepConstrained && ref == paraadapt::ConstrainedFaceRef;
       if (ref < 0 && !isConstrained)
         continue;
