@@ -349,8 +349,8 @@ bool ClimbWorstQuality(RemeshState& state, Index p)
   for (const Index n : neighbours)
   {
     const double* y = mesh.PointPtr(n);
-    const double d2 = (y[0] - x[0]) * (y[0] - x[0]) + (y[1] - x[1]) * (y[1] - x[1]) +
-      (y[2] - x[2]) * (y[2] - x[2]);
+    const double d2 =
+      (y[0] - x[0]) * (y[0] - x[0]) + (y[1] - x[1]) * (y[1] - x[1]) + (y[2] - x[2]) * (y[2] - x[2]);
     shortest = std::min(shortest, d2);
   }
   if (worstTet == InvalidIndex || !(shortest > 0))
