@@ -148,8 +148,8 @@ bool GoodBall(RemeshState& state, const Point3& p, const SymTensor& m)
 /// Bisects the edge ab: each tet of its shell in two, each triangle on ab in
 /// two. The point stays on the edge, so on the edge's planes. Used on the
 /// surface, and in the volume too when delaunayInsertion is off. (Not as a
-/// fallback for a poor Delaunay ball: tried, it lost on the random cases,
-/// mean longest edge 6.14 -> 6.26, random_case_survey.sh, 2026-12-25.)
+/// fallback for a poor Delaunay ball: tried with random_case_survey.sh, it
+/// made the random cases' edges longer and tets worse; issue note, 2026-12-25.)
 bool BisectShell(RemeshState& state, Index a, Index b, Index t, const Point3& p,
   const SymTensor& m, Index hint)
 {
