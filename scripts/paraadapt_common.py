@@ -167,6 +167,22 @@ def faces_between_parts(pieces, parts):
     return count
 
 
+def tets_volume(piece):
+    """The summed signed volume of the tets (VTK_TETRA cells) of one piece."""
+    total = 0.0
+    for c in range(piece.GetNumberOfCells()):
+        if piece.GetCellType(c) != 10:
+            continue
+        points = piece.GetCell(c).GetPoints()
+        p = [points.GetPoint(k) for k in range(4)]
+        a = [p[1][k] - p[0][k] for k in range(3)]
+        b = [p[2][k] - p[0][k] for k in range(3)]
+        d = [p[3][k] - p[0][k] for k in range(3)]
+        total += (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0])
+                  + a[2] * (b[0] * d[1] - b[1] * d[0])) / 6.0
+    return total
+
+
 def die(message):
     sys.stderr.write("error: %s\n" % message)
     sys.exit(1)

@@ -89,15 +89,7 @@ if ranks > 1:
         piece = servermanager.Fetch(once, r)
         if piece.GetCellGhostArray() is not None:
             pa.die("rank %d: the remeshed piece still has ghost cells" % r)
-        for c in range(piece.GetNumberOfCells()):
-            if piece.GetCellType(c) == 10:
-                cell = piece.GetCell(c)
-                p = [cell.GetPoints().GetPoint(k) for k in range(4)]
-                a = [p[1][k] - p[0][k] for k in range(3)]
-                b = [p[2][k] - p[0][k] for k in range(3)]
-                d = [p[3][k] - p[0][k] for k in range(3)]
-                volume += (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0])
-                           + a[2] * (b[0] * d[1] - b[1] * d[0])) / 6.0
+        volume += pa.tets_volume(piece)
     print("remeshed with ghost cells in the input: total volume %.12f" % volume)
     if abs(volume - 1.0) > 1e-9:
         pa.die("with ghost cells in the input the pieces cover a volume of %.6f, not 1" % volume)

@@ -146,16 +146,7 @@ def piece_volumes(proxy):
         ids = piece.GetPointData().GetGlobalIds()
         for i in range(piece.GetNumberOfPoints() if ids is not None else 0):
             where.setdefault(int(ids.GetValue(i)), set()).add(piece.GetPoint(i))
-        for c in range(piece.GetNumberOfCells()):
-            if piece.GetCellType(c) != 10:
-                continue
-            cell = piece.GetCell(c)
-            p = [cell.GetPoints().GetPoint(k) for k in range(4)]
-            a = [p[1][k] - p[0][k] for k in range(3)]
-            b = [p[2][k] - p[0][k] for k in range(3)]
-            d = [p[3][k] - p[0][k] for k in range(3)]
-            total += (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0])
-                      + a[2] * (b[0] * d[1] - b[1] * d[0])) / 6.0
+        total += pa.tets_volume(piece)
     return total, where
 
 
