@@ -20,6 +20,10 @@ constexpr int ConstrainedFaceRef = -1;
 /// parts are remeshed, then the seeds of the next level's interface, whereas
 /// ConstrainedFaceRef faces (against finished pieces) stay frozen for good.
 constexpr int CutFaceRef = -2;
+/// The reference of the faces between the parts that RemeshParts remeshes
+/// one by one: constrained while they are, and gone when the parts are put
+/// back together, whereas ConstrainedFaceRef triangles (the user's) stay.
+constexpr int PartFaceRef = -3;
 /// Every negative reference is constrained: no operation touches the face.
 constexpr bool IsConstrainedRef(int ref)
 {

@@ -279,8 +279,10 @@ bool AdaptPart(TetMesh& part, const LevelAdaptOptions& options, int level, int p
   return true;
 }
 
-TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces)
+TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces, int droppedRef)
 {
+  const auto dropped = [droppedRef](int ref)
+  { return droppedRef < 0 ? ref == droppedRef : IsConstrainedRef(ref); };
   TetMesh out;
   std::size_t points = 0, tets = 0;
   bool metric = true;
@@ -346,7 +348,7 @@ TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces)
   FaceTable constrained(triangles.size()), interior;
   std::vector<char> onConstrained(static_cast<std::size_t>(out.NumberOfPoints()), 0);
   for (const Tri& tri : triangles)
-    if (IsConstrainedRef(tri.ref))
+    if (dropped(tri.ref))
     {
       constrained.Insert(tri.v[0], tri.v[1], tri.v[2], 0);
       for (const Index p : tri.v)
@@ -385,7 +387,7 @@ TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces)
     const Tri& tri = triangles[i];
     const bool isConstrained = IsConstrainedRef(tri.ref);
     FaceKey key = SortedFace(tri.v);
-    const bool gone = isConstrained && interior.Contains(key[0], key[1], key[2], 0);
+    const bool gone = dropped(tri.ref) && interior.Contains(key[0], key[1], key[2], 0);
     sorted[i] = { key[1], key[2],
       gone ? -1 : (Parity(tri.v) > 0 ? 0 : 1) + (isConstrained ? 2 : 0) };
     lowest[i] = key[0];

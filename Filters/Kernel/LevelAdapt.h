@@ -134,9 +134,11 @@ bool AdaptPart(TetMesh& part, const LevelAdaptOptions& options, int level, int p
  * metric of its first piece. Triangles: one per face and orientation;
  * negative-ref triangles on faces that became interior are dropped, so cuts
  * between merged pieces vanish while faces against finished pieces stay
- * constrained. The pieces are released as they are read. Adjacency is built.
+ * constrained. With `droppedRef` negative, only the triangles of that ref are
+ * dropped so (the other constrained ones stay where they are). The pieces are
+ * released as they are read. Adjacency is built.
  */
-TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces);
+TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces, int droppedRef = 0);
 
 /// The number of parts of a level's domain: at most `previous`, at least one,
 /// and no more than estimatedTets / minTetsPerPart.
