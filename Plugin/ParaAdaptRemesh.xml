@@ -10,7 +10,9 @@
         points (on a fold of the surface, or a change of the triangles' ref) move
         along their ridge, corners never move: the surface never leaves its input facets. Triangles with a negative ref (-1: the constrained faces
         written by Interface Extraction; -2: the cuts of Parallel Adapt) and their points are left untouched. Under MPI each
-        rank adapts its piece; faces between pieces are frozen. New points take the
+        rank adapts its piece; faces between pieces are frozen. With Remesh Each Part,
+        each part of a partition cell array (from Mesh Partition) is remeshed on its own,
+        Number Of Threads parts at a time, with the faces between parts frozen. New points take the
         log-Euclidean interpolation of the input metric; the other point arrays are
         interpolated linearly onto the new mesh.
       </Documentation>
@@ -23,6 +25,7 @@
           <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point"/>
+        <InputArrayDomain name="input_cell_array" attribute_type="cell" number_of_components="1" optional="1"/>
         <Documentation>A tetrahedral mesh (tets, optional surface triangles) with a metric point array.</Documentation>
       </InputProperty>
       <StringVectorProperty name="Metric" command="SetInputArrayToProcess"
@@ -38,6 +41,31 @@
           <NoDefault/>
         </Hints>
       </StringVectorProperty>
+      <IntVectorProperty name="RemeshEachPart" command="SetRemeshEachPart" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Remesh each part of the partition cell array on its own, the faces between parts frozen (their points, edges and faces kept), and give the output that array. Off: each process's piece is remeshed as one.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Partition" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="1;0;0;1;partition" default_values_delimiter=";">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_cell_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The cell array of parts (integers >= 0) that Remesh Each Part uses.</Documentation>
+        <Hints>
+          <NoDefault/>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RemeshEachPart" value="1"/>
+        </Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Parts remeshed at once with Remesh Each Part (0: one per core). Each part's mesh is the same whatever the number.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RemeshEachPart" value="1"/>
+        </Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Hmin" command="SetHmin" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Smallest size asked of the metric (eigenvalues clipped; 0 = no bound), as Mmg's -hmin.</Documentation>

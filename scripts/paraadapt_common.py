@@ -142,14 +142,14 @@ def replace_pvtu(source, filename):
         shutil.rmtree(scratch, ignore_errors=True)
 
 
-def faces_between_parts(pieces, parts):
-    """Per part, its tet faces shared with a tet of another part, counted from
-    the cells of the pieces and their global point ids (to check the
-    `interface_faces` MeshPartition counts its own way)."""
-    open_faces, count = {}, [0] * parts
+def part_face_pairs(pieces, array="partition"):
+    """Each tet face that tets of two different parts share, as (the sorted
+    global point ids of the face, one part, the other), from the cells of the
+    pieces (matched across pieces by the global ids)."""
+    open_faces = {}
     for piece in pieces:
         gids = piece.GetPointData().GetGlobalIds()
-        part = piece.GetCellData().GetArray("partition")
+        part = piece.GetCellData().GetArray(array)
         for c in range(piece.GetNumberOfCells()):
             if piece.GetCellType(c) != 10:  # VTK_TETRA
                 continue
@@ -162,14 +162,22 @@ def faces_between_parts(pieces, parts):
                 if q is None:
                     open_faces[key] = p
                 elif q != p:
-                    count[p] += 1
-                    count[q] += 1
+                    yield key, p, q
+
+
+def faces_between_parts(pieces, parts):
+    """Per part, its tet faces shared with a tet of another part, counted from
+    the cells of the pieces and their global point ids (to check the
+    `interface_faces` MeshPartition counts its own way)."""
+    count = [0] * parts
+    for _, p, q in part_face_pairs(pieces):
+        count[p] += 1
+        count[q] += 1
     return count
 
 
-def tets_volume(piece):
-    """The summed signed volume of the tets (VTK_TETRA cells) of one piece."""
-    total = 0.0
+def tet_volumes(piece):
+    """(cell id, signed volume) of each tet (VTK_TETRA cell) of one piece."""
     for c in range(piece.GetNumberOfCells()):
         if piece.GetCellType(c) != 10:
             continue
@@ -178,9 +186,13 @@ def tets_volume(piece):
         a = [p[1][k] - p[0][k] for k in range(3)]
         b = [p[2][k] - p[0][k] for k in range(3)]
         d = [p[3][k] - p[0][k] for k in range(3)]
-        total += (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0])
+        yield c, (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0])
                   + a[2] * (b[0] * d[1] - b[1] * d[0])) / 6.0
-    return total
+
+
+def tets_volume(piece):
+    """The summed signed volume of the tets (VTK_TETRA cells) of one piece."""
+    return sum(v for _, v in tet_volumes(piece))
 
 
 def die(message):

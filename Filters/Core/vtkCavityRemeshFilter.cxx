@@ -1,16 +1,19 @@
 #include "vtkCavityRemeshFilter.h"
 
 #include "Interface.h"
+#include "RemeshParts.h"
 #include "Remesher.h"
 #include "TetMesh.h"
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
 
+#include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataObject.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -26,6 +29,7 @@
 #include <vector>
 #include <sstream>
 #include <string>
+#include <thread>
 
 vtkStandardNewMacro(vtkCavityRemeshFilter);
 vtkCxxSetObjectMacro(vtkCavityRemeshFilter, Controller, vtkMultiProcessController);
@@ -34,6 +38,8 @@ vtkCavityRemeshFilter::vtkCavityRemeshFilter()
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
     vtkParaAdaptMeshConverter::MetricArrayName());
+  this->SetInputArrayToProcess(
+    1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "partition");
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
@@ -123,10 +129,21 @@ int vtkCavityRemeshFilter::RequestData(
   }
   vtkParaAdaptMeshConverter::FromTetMesh(mesh, output);
   InterpolatePointArrays(input, output, this->GetInputArrayToProcess(0, input)->GetName());
+  if (!this->PartOfCell.empty())
+  {
+    // The parts as they came in, for colouring and for the next filter.
+    vtkNew<vtkIntArray> parts;
+    parts->SetName(vtkParaAdaptMeshConverter::SelectedArrayName(this, 1).c_str());
+    parts->SetNumberOfTuples(static_cast<vtkIdType>(this->PartOfCell.size()));
+    std::copy(this->PartOfCell.begin(), this->PartOfCell.end(), parts->GetPointer(0));
+    output->GetCellData()->AddArray(parts);
+  }
   vtkNew<vtkStringArray> report;
   report->SetName("remesh report");
   for (const auto& pass : result.passes)
     report->InsertNextValue(paraadapt::FormatPassCounts(pass));
+  for (const std::string& line : this->PartReport)
+    report->InsertNextValue(line);
   std::ostringstream summary;
   summary << result.inputTets << " tets in, " << result.outputTets << " tets out, "
           << result.seconds << " s" << (result.aborted ? " (aborted)" : "");
@@ -145,15 +162,28 @@ bool vtkCavityRemeshFilter::AdaptPiece(
     vtkErrorMacro("no metric point array: set the input array to a 1-, 6- or 9-component point array");
     return false;
   }
+  vtkMultiProcessController* naming = ranks > 1 ? this->Controller : nullptr;
+  vtkDataArray* partition = this->RemeshEachPart ? this->GetInputArrayToProcess(1, input) : nullptr;
+  if (this->RemeshEachPart && !partition)
+  {
+    const std::string named = vtkParaAdaptMeshConverter::SelectedArrayName(this, 1);
+    vtkErrorMacro("RemeshEachPart is on, but there is no partition cell array" +
+      (named.empty() || named == "None" ? std::string() : " '" + named + "'") +
+      " (run MeshPartition first, or turn RemeshEachPart off)");
+    return false;
+  }
   std::string error;
   vtkParaAdaptMeshConverter::Options convert;
   convert.deriveBoundaryTriangles = false;
   convert.requirePositiveTets = true;
-  if (!vtkParaAdaptMeshConverter::ToTetMesh(input, metric, convert, mesh, error))
+  std::vector<long long> cellOfTet;
+  std::vector<int> part;
+  if (!vtkParaAdaptMeshConverter::ToTetMesh(input, metric, convert, mesh, error, &cellOfTet) ||
+    (partition && !vtkParaAdaptMeshConverter::TetParts(input, partition, cellOfTet, part, error)))
   {
     // Under MPI the ids are of this rank's piece (global ids are named too
     // where the input has them): say which rank.
-    vtkErrorMacro(<< vtkParaAdaptExchange::OnRank(ranks > 1 ? this->Controller : nullptr, error));
+    vtkErrorMacro(<< vtkParaAdaptExchange::OnRank(naming, error));
     return false;
   }
   if (mesh.pointGlobalIds.empty())
@@ -184,14 +214,42 @@ bool vtkCavityRemeshFilter::AdaptPiece(
   options.freezeSurface = this->FreezeSurface;
   options.verbosity = this->Verbosity;
   options.log = &std::cout;
-  options.progress = [this](double fraction) {
+  // With threads, parts call it from their workers: those only look at the
+  // abort flag (progress events are for the thread that runs the pipeline).
+  const std::thread::id pipelineThread = std::this_thread::get_id();
+  options.progress = [this, pipelineThread](double fraction) {
+    if (std::this_thread::get_id() != pipelineThread)
+      return !this->GetAbortExecute();
     this->UpdateProgress(0.95 * fraction);
     return !this->CheckAbort();
   };
-  result = paraadapt::Remesh(mesh, options);
+  this->PartOfCell.clear();
+  this->PartReport.clear();
+  if (!partition)
+    result = paraadapt::Remesh(mesh, options);
+  else
+  {
+    const int threads = this->NumberOfThreads > 0
+      ? this->NumberOfThreads
+      : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    paraadapt::PartsRemeshResult parts = paraadapt::RemeshParts(mesh, part, options, threads);
+    result.ok = parts.ok;
+    result.error = parts.error;
+    result.aborted = parts.aborted;
+    result.inputTets = parts.inputTets;
+    result.outputTets = parts.outputTets;
+    result.seconds = parts.seconds;
+    this->PartOfCell = std::move(parts.partOfTet);
+    this->PartOfCell.insert(
+      this->PartOfCell.end(), parts.partOfTriangle.begin(), parts.partOfTriangle.end());
+    for (std::size_t k = 0; k < parts.parts.size(); ++k)
+      for (const paraadapt::RemeshPassCounts& pass : parts.parts[k].passes)
+        this->PartReport.push_back(
+          "part " + std::to_string(parts.partValues[k]) + ": " + paraadapt::FormatPassCounts(pass));
+  }
   if (!result.ok)
   {
-    vtkErrorMacro(<< "cannot remesh: " << result.error);
+    vtkErrorMacro(<< vtkParaAdaptExchange::OnRank(naming, "cannot remesh: " + result.error));
     return false;
   }
   return true;
@@ -235,5 +293,7 @@ void vtkCavityRemeshFilter::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Insert/Collapse/Swap/Smooth: " << this->Insert << this->Collapse << this->Swap
      << this->Smooth << "\n"
      << indent << "FreezeSurface: " << this->FreezeSurface << "\n"
+     << indent << "RemeshEachPart: " << this->RemeshEachPart << "\n"
+     << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n"
      << indent << "Verbosity: " << this->Verbosity << "\n";
 }

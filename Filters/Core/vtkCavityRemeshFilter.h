@@ -15,6 +15,11 @@
  * own piece; faces of the piece's boundary that carry no input triangle (the
  * faces between pieces) are constrained, so that pieces still match.
  *
+ * With RemeshEachPart, each part of the partition cell array (input array 1,
+ * `partition` by default, as MeshPartition writes it) is remeshed on its own,
+ * NumberOfThreads parts at a time, with the faces between parts frozen
+ * (RemeshParts.h); the output then carries the array too, each cell's part.
+ *
  * The input metric is the background field: new and moved points take its
  * log-Euclidean interpolation; other point arrays are interpolated linearly
  * (vtkProbeFilter) onto the new mesh. Output: the adapted mesh with `metric`,
@@ -26,6 +31,9 @@
 
 #include "ParaAdaptFiltersCoreModule.h" // for export macro
 #include <vtkUnstructuredGridAlgorithm.h>
+
+#include <string> // for the parts' report
+#include <vector> // for the parts' report
 
 class vtkMultiProcessController;
 class vtkUnstructuredGrid;
@@ -80,6 +88,18 @@ public:
   vtkGetMacro(FreezeSurface, bool);
   ///@}
   ///@{
+  /// Remesh each part of the partition cell array on its own, the faces
+  /// between parts frozen (off: the rank's piece as one).
+  vtkSetMacro(RemeshEachPart, bool);
+  vtkGetMacro(RemeshEachPart, bool);
+  vtkBooleanMacro(RemeshEachPart, bool);
+  ///@}
+  ///@{
+  /// Parts remeshed at once with RemeshEachPart (0: one per core). Default 1.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+  ///@{
   /// 0: quiet; 1: one line per pass on standard output; 3: also every refused split.
   vtkSetClampMacro(Verbosity, int, 0, 3);
   vtkGetMacro(Verbosity, int);
@@ -99,6 +119,10 @@ protected:
   /// Converts, freezes the piece's cut faces and remeshes; false on bad input.
   bool AdaptPiece(vtkUnstructuredGrid* input, int ranks, paraadapt::TetMesh& mesh,
     paraadapt::RemeshResult& result);
+  /// With RemeshEachPart, the part of each output tet and triangle; the
+  /// remesher's report of each part.
+  std::vector<int> PartOfCell;
+  std::vector<std::string> PartReport;
   /// Unique global ids for the new points, over all ranks.
   void NumberNewPoints(paraadapt::TetMesh& mesh);
 
@@ -116,6 +140,8 @@ private:
   bool Swap = true;
   bool Smooth = true;
   bool FreezeSurface = false;
+  bool RemeshEachPart = false;
+  int NumberOfThreads = 1;
   int Verbosity = 0;
   vtkMultiProcessController* Controller = nullptr;
 };

@@ -336,36 +336,14 @@ int vtkInterfaceExtractionFilter::RequestData(
       (named.empty() || named == "None" ? std::string() : " '" + named + "'") +
       " (run MeshPartition first)";
   }
-  else if (partition)
-  {
-    error = vtkParaAdaptMeshConverter::ArraySizeError(
-      partition, "partition", source->GetNumberOfCells(), "cell");
-  }
   if (error.empty())
   {
     vtkParaAdaptMeshConverter::ToTetMesh(source, metric, options, mesh, error, &cellOfTet);
   }
   timer.Mark("conversion");
   std::vector<int> part(mesh.TetCapacity(), -1);
-  // MeshPartition's array is one int per cell: read it directly (a virtual
-  // GetComponent per cell cost about 30 ms on 4 M tets); other arrays are
-  // checked value by value.
-  auto* ints = vtkAOSDataArrayTemplate<int>::SafeDownCast(partition);
-  const int* partValues = ints && ints->GetNumberOfComponents() == 1 ? ints->GetPointer(0) : nullptr;
-  for (size_t t = 0; error.empty() && t < cellOfTet.size(); ++t)
-  {
-    const double value =
-      partValues ? partValues[cellOfTet[t]] : partition->GetComponent(cellOfTet[t], 0);
-    if (!(value >= 0 && value <= VTK_INT_MAX && value == std::floor(value)))
-    {
-      std::ostringstream message;
-      message << vtkParaAdaptMeshConverter::CellName(source, cellOfTet[t]) << " has no part (partition " << value
-              << "): parts are integers >= 0";
-      error = message.str();
-      break;
-    }
-    part[t] = static_cast<int>(value);
-  }
+  if (error.empty() && partition)
+    vtkParaAdaptMeshConverter::TetParts(source, partition, cellOfTet, part, error);
   if (Exchange::AnyRank(!error.empty(), c))
   {
     vtkErrorMacro(<< (error.empty() ? std::string("another rank failed") : Exchange::OnRank(c, error)));

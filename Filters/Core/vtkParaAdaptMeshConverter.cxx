@@ -514,3 +514,32 @@ std::string vtkParaAdaptMeshConverter::ArraySizeError(
     "' has " + std::to_string(array->GetNumberOfTuples()) + " values for " +
     std::to_string(expected) + " " + entity + "s: it must be a " + entity + " array";
 }
+
+bool vtkParaAdaptMeshConverter::TetParts(vtkUnstructuredGrid* input, vtkDataArray* partition,
+  const std::vector<long long>& cellOfTet, std::vector<int>& part, std::string& error)
+{
+  error = ArraySizeError(partition, "partition", input->GetNumberOfCells(), "cell");
+  if (!error.empty())
+    return false;
+  part.assign(cellOfTet.size(), -1);
+  // MeshPartition's array is one int per cell: read it directly (a virtual
+  // GetComponent per cell cost about 30 ms on 4 M tets); other arrays are
+  // checked value by value.
+  auto* ints = vtkAOSDataArrayTemplate<int>::SafeDownCast(partition);
+  const int* values = ints && ints->GetNumberOfComponents() == 1 ? ints->GetPointer(0) : nullptr;
+  for (std::size_t t = 0; t < cellOfTet.size(); ++t)
+  {
+    const double value =
+      values ? values[cellOfTet[t]] : partition->GetComponent(cellOfTet[t], 0);
+    if (!(value >= 0 && value <= VTK_INT_MAX && value == std::floor(value)))
+    {
+      std::ostringstream message;
+      message << CellName(input, cellOfTet[t]) << " has no part (partition " << value
+              << "): parts are integers >= 0";
+      error = message.str();
+      return false;
+    }
+    part[t] = static_cast<int>(value);
+  }
+  return true;
+}

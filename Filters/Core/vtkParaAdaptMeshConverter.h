@@ -69,6 +69,15 @@ public:
     vtkDataArray* array, const char* role, vtkIdType expected, const char* entity);
 
   /**
+   * The part of each kernel tet (its cell's value in `partition`, a cell
+   * array of `input`, as MeshPartition writes it), in `part` per tet slot.
+   * False with `error` naming the array's size or the first cell whose value
+   * is not an integer >= 0.
+   */
+  static bool TetParts(vtkUnstructuredGrid* input, vtkDataArray* partition,
+    const std::vector<long long>& cellOfTet, std::vector<int>& part, std::string& error);
+
+  /**
    * Global ids for the parallel filters: the mesh's point global ids (its
    * local ids when the input had none, which is right on one rank) and, per
    * kernel tet, the cell global id of `input` (or the cell id) of its cell.

@@ -2,8 +2,8 @@
 # Documentation/Benchmarks.md); ctest only runs the drivers at tiny sizes (below).
 file(GLOB benchmark_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Bench*.cxx")
 # Drivers with their own main(), printing tables instead of Google Benchmark output.
-set(plain_drivers BenchExtractParts BenchLevelAdapt BenchPartition BenchRemesh BenchRemeshVsMmg
-  BenchWorstTets)
+set(plain_drivers BenchExtractParts BenchLevelAdapt BenchPartition BenchRemesh BenchRemeshParts
+  BenchRemeshVsMmg BenchWorstTets)
 foreach(bench_source IN LISTS benchmark_sources)
   get_filename_component(bench_name "${bench_source}" NAME_WE)
   add_executable(${bench_name} "${bench_source}")
@@ -44,6 +44,8 @@ paraadapt_add_bench_smoke(RemeshVsMmg "^ParaAdapt +1 .* valid$" $<TARGET_FILE:Be
   cube-linear 0 ${bench_mesh} 1 "${CMAKE_CURRENT_BINARY_DIR}/remesh-vs-mmg-smoke")
 paraadapt_add_bench_smoke(LevelAdapt "^levels +[0-9]+ .* valid$" $<TARGET_FILE:BenchLevelAdapt>
   polar-2 2000 ${bench_mesh} 1 4 1 1000 1)
+paraadapt_add_bench_smoke(RemeshParts "^parts, 2t +[0-9]+ .* valid$"
+  $<TARGET_FILE:BenchRemeshParts> polar-2 2000 ${bench_mesh} 1 4 1,2 1)
 # The loop's spread (remesh_spread.sh through level_adapt_case.sh), tiny.
 paraadapt_add_bench_smoke(LevelSpread "^[0-9]+ of 5 settings meet the goals$" env
   LEVEL_BENCH=$<TARGET_FILE:BenchLevelAdapt> LEVEL_COMPLEXITY=2000 LEVEL_PARTS=4

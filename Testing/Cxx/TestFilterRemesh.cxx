@@ -10,7 +10,9 @@
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkStringArray.h>
@@ -182,4 +184,102 @@ TEST(CavityRemesh, AnInputArrayNamedMetricDoesNotReplaceTheAdaptedOne)
   ASSERT_NE(out, nullptr);
   for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
     ASSERT_NEAR(out->GetComponent(i, 0), 25.0, 1e-9) << "point " << i;
+}
+
+namespace
+{
+/// A partition cell array of the x halves (values 4 and 9) on the cube's cells.
+void AddHalves(vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkIntArray> part;
+  part->SetName("partition");
+  part->SetNumberOfTuples(grid->GetNumberOfCells());
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    double centre[3] = { 0, 0, 0 }, x[3];
+    vtkIdList* ids = grid->GetCell(c)->GetPointIds();
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      grid->GetPoint(ids->GetId(k), x);
+      centre[0] += x[0] / ids->GetNumberOfIds();
+    }
+    part->SetValue(c, centre[0] < 0.5 ? 4 : 9);
+  }
+  grid->GetCellData()->AddArray(part);
+}
+
+std::string RemeshEachPart(vtkUnstructuredGrid* grid, vtkSmartPointer<vtkUnstructuredGrid>& out)
+{
+  vtkNew<vtkCavityRemeshFilter> filter;
+  filter->SetController(nullptr);
+  filter->SetInputData(grid);
+  filter->SetRemeshEachPart(true);
+  filter->SetNumberOfThreads(2);
+  MessageCapture capture(filter);
+  filter->Update();
+  out = filter->GetOutput();
+  return capture.Errors();
+}
+} // namespace
+
+TEST(CavityRemesh, EachPartIsRemeshedAndKeepsItsArray)
+{
+  auto grid = MakeCube(4);
+  Coarsen(grid, 0.25);
+  AddHalves(grid);
+  vtkSmartPointer<vtkUnstructuredGrid> out;
+  const std::string errors = RemeshEachPart(grid, out);
+  ASSERT_EQ(errors, "");
+  EXPECT_GT(out->GetNumberOfCells(), grid->GetNumberOfCells());
+  vtkDataArray* part = out->GetCellData()->GetArray("partition");
+  ASSERT_NE(part, nullptr);
+  ASSERT_EQ(part->GetNumberOfTuples(), out->GetNumberOfCells());
+  // Every tet's part is the side of x = 0.5 it lies on (the plane between
+  // the parts is kept).
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (out->GetCellType(c) != VTK_TETRA)
+      continue;
+    double centre = 0, x[3];
+    vtkIdList* ids = out->GetCell(c)->GetPointIds();
+    for (int k = 0; k < 4; ++k)
+    {
+      out->GetPoint(ids->GetId(k), x);
+      centre += x[0] / 4;
+    }
+    ASSERT_EQ(part->GetTuple1(c), centre < 0.5 ? 4 : 9) << "cell " << c;
+  }
+  vtkStringArray* report =
+    vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("remesh report"));
+  ASSERT_NE(report, nullptr);
+  // The last part's passes, then the summary.
+  EXPECT_EQ(report->GetValue(report->GetNumberOfValues() - 2).rfind("part 9: pass ", 0), 0u);
+}
+
+TEST(CavityRemesh, EachPartNeedsAGoodPartitionArray)
+{
+  auto grid = MakeCube(2);
+  vtkSmartPointer<vtkUnstructuredGrid> out;
+  std::string errors = RemeshEachPart(grid, out);
+  EXPECT_NE(errors.find("no partition cell array 'partition'"), std::string::npos) << errors;
+  EXPECT_EQ(out->GetNumberOfCells(), 0);
+
+  AddHalves(grid);
+  vtkDataArray* part = grid->GetCellData()->GetArray("partition");
+  part->SetTuple1(3, -1);
+  errors = RemeshEachPart(grid, out);
+  EXPECT_NE(errors.find("cell 3 has no part (partition -1)"), std::string::npos)
+    << errors;
+  EXPECT_EQ(out->GetNumberOfCells(), 0);
+
+  vtkNew<vtkDoubleArray> real;
+  real->SetName("partition");
+  real->SetNumberOfTuples(grid->GetNumberOfCells());
+  real->FillValue(0.0);
+  real->SetValue(5, std::numeric_limits<double>::quiet_NaN());
+  grid->GetCellData()->AddArray(real);
+  errors = RemeshEachPart(grid, out);
+  EXPECT_NE(errors.find("cell 5 has no part (partition nan)"), std::string::npos)
+    << errors;
+  EXPECT_EQ(out->GetNumberOfCells(), 0);
 }

@@ -84,6 +84,12 @@ foreach(ranks 1 2)
     RANKS ${ranks}
     ARGS ${plugin} "${data}/cube-linear-00.mesh" cube-linear 1000 90)
 endforeach()
+# Each part of a Mesh Partition remeshed on its own (2 threads), 1 and 2 ranks:
+# the faces between parts and each part's volume kept, the union valid.
+foreach(ranks 1 2)
+  paraadapt_add_pvbatch_test(Pvbatch.RemeshEachPart.${ranks}ranks TestRemeshEachPart.py
+    RANKS ${ranks} ARGS ${plugin} "${data}/cube-linear-00.mesh" 5)
+endforeach()
 # Scattered pieces: a shaken 4^3 cube's cells dealt to 2 ranks at random (one
 # by one or in clusters), six seeds; CavityRemesh, then ParallelAdapt from the
 # same pieces, must give a valid union that tiles the cube once. By hand,
