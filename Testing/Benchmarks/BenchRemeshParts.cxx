@@ -10,6 +10,8 @@
 // close to the metric, as in a solver's loop), then cut into Hilbert parts
 // of equal tet counts (PartitionTets), then adapted once more: whole (the
 // "serial" row) and part by part. Each row gives the median of the runs.
+// PARAADAPT_VERBOSE=1 prints the timed runs' pass lines, PARAADAPT_REMESH
+// sets remesher options (RemeshOverrides.h).
 #include "AnalyticMetric.h"
 #include "ConformityReport.h"
 #include "MeditIO.h"
@@ -111,6 +113,11 @@ int main(int argc, char** argv)
     SetAnalyticMetric(mesh, kind, scale);
     if (!Remesh(mesh, options).ok)
       return 1;
+  }
+  if (const char* verbose = std::getenv("PARAADAPT_VERBOSE")) // the timed runs' pass lines
+  {
+    options.verbosity = std::atoi(verbose);
+    options.log = &std::cout;
   }
   SetAnalyticMetric(mesh, kind, scale);
   mesh.BuildAdjacency();
