@@ -74,6 +74,17 @@ def conformity_report(proxy):
     return text, valid
 
 
+def print_report_or_die(conformity, rank, what):
+    """Prints the report of a MetricConformity proxy on rank 0 and ends the
+    test if `what` (the mesh it measures) is not valid."""
+    conformity.PrintReport = 0
+    report, valid = conformity_report(conformity)
+    if rank == 0:
+        print(report, end="")
+    if not valid:
+        die("%s is not valid (see the validity line)" % what)
+
+
 def merged_report(path, metric, complexity):
     """(report text, mesh is valid) of a .pvtu as ParaView shows it: one mesh,
     the pieces' seam points merged; measured in the analytic metric `metric`

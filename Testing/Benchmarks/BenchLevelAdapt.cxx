@@ -19,6 +19,7 @@
 #include "LevelAdapt.h"
 #include "MeditIO.h"
 #include "MeshFixtures.h"
+#include "BenchCase.h"
 #include "RemeshOverrides.h"
 #include "Remesher.h"
 
@@ -83,13 +84,6 @@ int main(int argc, char** argv)
                  " [interface layers]\n";
     return 2;
   }
-  AnalyticMetricKind kind;
-  if (!ParseAnalyticMetricName(argv[1], kind))
-    return 2;
-  const double complexity = std::atof(argv[2]);
-  const double scale = complexity > 0 ? ComplexityScaleFactor(kind, complexity) : 1.0;
-  const std::string source = argv[3];
-  const int before = std::atoi(argv[4]);
   LevelAdaptOptions options;
   options.parts = std::atoi(argv[5]);
   options.threads = std::atoi(argv[6]);
@@ -120,26 +114,13 @@ int main(int argc, char** argv)
   if (argc > 11)
     options.interfaceLayers = std::max(1, std::atoi(argv[11]));
 
-  TetMesh mesh;
-  std::string error;
-  if (source.rfind("cube:", 0) == 0)
-    mesh = MakeCubeMesh(std::atoi(source.c_str() + 5));
-  else if (!ReadMeditMesh(source, mesh, error))
-  {
-    std::cerr << error << "\n";
-    return 1;
-  }
   // The start's adaptations take the same options (PARAADAPT_REMESH), quietly.
-  RemeshOptions startOptions = options.remesh;
-  startOptions.verbosity = 0;
-  startOptions.log = nullptr;
-  for (int i = 0; i < before; ++i)
-  {
-    SetAnalyticMetric(mesh, kind, scale);
-    if (!Remesh(mesh, startOptions).ok)
-      return 1;
-  }
-  SetAnalyticMetric(mesh, kind, scale);
+  paraadapt_bench::StartedCase input;
+  if (!paraadapt_bench::StartCase(argv, options.remesh, input))
+    return 1;
+  const AnalyticMetricKind kind = input.kind;
+  const double scale = input.scale;
+  TetMesh& mesh = input.mesh;
   std::printf("input: %d tets; %d parts, %d threads, min %.0f tets per part\n\n",
     mesh.NumberOfTets(), options.parts, options.threads, options.minTetsPerPart);
 

@@ -17,6 +17,7 @@
 #include "MeditIO.h"
 #include "MeshFixtures.h"
 #include "Partition.h"
+#include "BenchCase.h"
 #include "RemeshOverrides.h"
 #include "RemeshParts.h"
 #include "Remesher.h"
@@ -76,13 +77,6 @@ int main(int argc, char** argv)
                  " <threads,...> [runs]\n";
     return 2;
   }
-  AnalyticMetricKind kind;
-  if (!ParseAnalyticMetricName(argv[1], kind))
-    return 2;
-  const double complexity = std::atof(argv[2]);
-  const double scale = complexity > 0 ? ComplexityScaleFactor(kind, complexity) : 1.0;
-  const std::string source = argv[3];
-  const int before = std::atoi(argv[4]);
   const int parts = std::atoi(argv[5]);
   std::vector<int> threadCounts;
   {
@@ -99,27 +93,17 @@ int main(int argc, char** argv)
     return 2;
   }
 
-  TetMesh mesh;
-  std::string error;
-  if (source.rfind("cube:", 0) == 0)
-    mesh = MakeCubeMesh(std::atoi(source.c_str() + 5));
-  else if (!ReadMeditMesh(source, mesh, error))
-  {
-    std::cerr << error << "\n";
+  paraadapt_bench::StartedCase start;
+  if (!paraadapt_bench::StartCase(argv, options, start))
     return 1;
-  }
-  for (int i = 0; i < before; ++i)
-  {
-    SetAnalyticMetric(mesh, kind, scale);
-    if (!Remesh(mesh, options).ok)
-      return 1;
-  }
+  const AnalyticMetricKind kind = start.kind;
+  const double scale = start.scale;
+  TetMesh& mesh = start.mesh;
   if (const char* verbose = std::getenv("PARAADAPT_VERBOSE")) // the timed runs' pass lines
   {
     options.verbosity = std::atoi(verbose);
     options.log = &std::cout;
   }
-  SetAnalyticMetric(mesh, kind, scale);
   mesh.BuildAdjacency();
   PartitionResult cut;
   if (!PartitionTets(mesh, std::vector<double>(mesh.TetCapacity(), 1.0), parts,

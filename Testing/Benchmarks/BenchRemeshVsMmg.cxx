@@ -11,6 +11,7 @@
 #include "ConformityReport.h"
 #include "MeditIO.h"
 #include "MeshFixtures.h"
+#include "BenchCase.h"
 #include "RemeshOverrides.h"
 #include "Remesher.h"
 
@@ -78,10 +79,9 @@ int main(int argc, char** argv)
     return 2;
   }
   AnalyticMetricKind kind;
-  if (!ParseAnalyticMetricName(argv[1], kind))
+  double scale = 1.0;
+  if (!paraadapt_bench::ParseMetricCase(argv[1], std::atof(argv[2]), kind, scale))
     return 2;
-  const double complexity = std::atof(argv[2]);
-  const double scale = complexity > 0 ? ComplexityScaleFactor(kind, complexity) : 1.0;
   const int adaptations = std::atoi(argv[4]);
   const std::string dir = argv[5];
   const std::string mmg = argc > 6 ? argv[6] : "";
@@ -93,15 +93,8 @@ int main(int argc, char** argv)
     return 2;
   }
   TetMesh input;
-  std::string error;
-  const std::string source = argv[3];
-  if (source.rfind("cube:", 0) == 0)
-    input = MakeCubeMesh(std::atoi(source.c_str() + 5)); // the structured cube, 6 n^3 tets
-  else if (!ReadMeditMesh(source, input, error))
-  {
-    std::cerr << error << "\n";
+  if (!paraadapt_bench::LoadInput(argv[3], input))
     return 1;
-  }
   std::printf("%-10s %4s %10s %9s %10s %9s %8s %8s %11s\n", "code", "adap", "tets", "seconds",
     "tets/s", "peak MB", "unit %", "min q", "lengths");
   struct stat info;

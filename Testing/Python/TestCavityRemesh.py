@@ -35,12 +35,7 @@ for adaptation in (1, 2):
 # The report of the adapted mesh, with the analytic metric at its vertices.
 final = AnalyticMetric(Input=mesh, MetricName=metric_name, Complexity=complexity)
 conformity = MetricConformity(Input=final, Metric=["POINTS", "metric"])
-conformity.PrintReport = 0
-report, valid = pa.conformity_report(conformity)
-if rank == 0:
-    print(report, end="")
-if not valid:
-    pa.die("the adapted mesh is not valid (see the validity line)")
+pa.print_report_or_die(conformity, rank, "the adapted mesh")
 
 table = pa.conformity_table(conformity)
 fd = table.GetFieldData()

@@ -41,12 +41,7 @@ if cells_out < 1.5 * cells_in:
 
 final = AnalyticMetric(Input=remesh, MetricName="cube-linear", Complexity=3000)
 conformity = MetricConformity(Input=final, Metric=["POINTS", "metric"])
-conformity.PrintReport = 0
-report, valid = pa.conformity_report(conformity)
-if rank == 0:
-    print(report, end="")
-if not valid:
-    pa.die("the remeshed parts do not make a valid mesh (see the validity line)")
+pa.print_report_or_die(conformity, rank, "the union of the remeshed parts")
 
 for r, piece in enumerate(outputs):
     array = piece.GetCellData().GetArray("partition")
