@@ -200,6 +200,61 @@ std::string RecoverHessians(
   return "";
 }
 
+std::string IntersectHessians(const std::vector<std::vector<SymTensor>>& hessians,
+  const std::vector<double>& scales, std::vector<SymTensor>& combined)
+{
+  if (hessians.empty())
+    return "no field to combine";
+  if (scales.size() != hessians.size())
+    return "there are " + std::to_string(scales.size()) + " scales for " +
+      std::to_string(hessians.size()) + " fields";
+  const std::size_t np = hessians[0].size();
+  for (std::size_t i = 0; i < hessians.size(); ++i)
+  {
+    if (hessians[i].size() != np)
+      return "field " + std::to_string(i) + " has " + std::to_string(hessians[i].size()) +
+        " Hessians for " + std::to_string(np) + " points";
+    if (!(scales[i] >= 0.0) || !std::isfinite(scales[i]))
+      return "field " + std::to_string(i) + " has the scale " + std::to_string(scales[i]) +
+        " (it must be >= 0 and finite)";
+  }
+  combined.assign(np, SymTensor{ 0, 0, 0, 0, 0, 0 });
+  std::vector<SymEigen> scaled;
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    // The fields' |H| / scale; the intersection needs them definite, so each
+    // is floored far below the largest curvature here (a direction without
+    // curvature then adds nothing to the intersection).
+    scaled.clear();
+    double largest = 0.0;
+    for (std::size_t i = 0; i < hessians.size(); ++i)
+    {
+      if (!(scales[i] > 0.0))
+        continue;
+      SymEigen e = EigenDecompose(hessians[i][p]);
+      for (double& v : e.values)
+      {
+        v = std::fabs(v) / scales[i];
+        largest = std::max(largest, v);
+      }
+      scaled.push_back(e);
+    }
+    if (!(largest > 0.0) || !std::isfinite(largest))
+      continue; // no curvature: LpMetric floors it
+    const double floor = 1e-12 * largest;
+    bool first = true;
+    for (SymEigen& e : scaled)
+    {
+      for (double& v : e.values)
+        v = std::max(v, floor);
+      const SymTensor h = FromEigen(e);
+      combined[p] = first ? h : Intersect(combined[p], h);
+      first = false;
+    }
+  }
+  return "";
+}
+
 std::string LpMetric(const TetMesh& mesh, const std::vector<SymTensor>& hessians,
   const LpMetricOptions& options, std::vector<SymTensor>& metric)
 {

@@ -33,6 +33,22 @@ std::string CheckSolution(const std::vector<double>& field, Index points);
 std::string RecoverHessians(
   const TetMesh& mesh, const std::vector<double>& field, std::vector<SymTensor>& hessians);
 
+/**
+ * The Hessians of several fields as one tensor per point, for a metric that
+ * serves them all: each field's |H| (absolute eigenvalues) divided by its
+ * scale (`scales[i]`, e.g. the field's range over the mesh, so that each
+ * field's interpolation error counts relative to its own size, whatever its
+ * unit), then intersected point by point (Intersect): in every direction the
+ * largest scaled curvature of any field. A field of scale 0 (constant) or
+ * without curvature at a point adds nothing there. Feed the result to
+ * LpMetric as its Hessians. One field gives its |H| / scale.
+ *
+ * Returns "" or an error (no field, fields or scales of different sizes, a
+ * scale that is negative or not finite).
+ */
+std::string IntersectHessians(const std::vector<std::vector<SymTensor>>& hessians,
+  const std::vector<double>& scales, std::vector<SymTensor>& combined);
+
 struct LpMetricOptions
 {
   double norm = 2.0;         // p of the Lp norm (>= 1; infinity: the L-infinity metric)

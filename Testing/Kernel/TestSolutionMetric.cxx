@@ -186,3 +186,119 @@ TEST(SolutionMetric, BadInputIsNamed)
   EXPECT_EQ(LpMetric(mesh, std::vector<SymTensor>(2), LpMetricOptions(), m),
     "there are 2 Hessians for 27 points");
 }
+
+namespace
+{
+SymTensor Diagonal(double a, double b, double c)
+{
+  return SymTensor{ a, b, c, 0, 0, 0 };
+}
+
+void ExpectTensorNear(const SymTensor& a, const SymTensor& b, double tolerance)
+{
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NEAR(a[k], b[k], tolerance) << "component " << k;
+}
+
+double FrontAlongY(const double* x) { return std::tanh(10 * (x[1] - 0.5)); }
+} // namespace
+
+TEST(SolutionMetric, IntersectedHessiansTakeTheLargestScaledCurvatureInEveryDirection)
+{
+  // Per point: |H| / scale of each field, then their intersection. Diagonal
+  // tensors intersect to the largest entry of each.
+  const std::vector<std::vector<SymTensor>> h = { { Diagonal(2, 0, 0), Diagonal(-4, 1, 0) },
+    { Diagonal(6, 2, 0), Diagonal(0, 0, 0) }, { Diagonal(9, 9, 9), Diagonal(9, 9, 9) } };
+  std::vector<SymTensor> combined;
+  ASSERT_EQ(IntersectHessians(h, { 1.0, 2.0, 0.0 }, combined), "");
+  ASSERT_EQ(combined.size(), 2u);
+  // Point 0: diag(2, 0, 0) and diag(6, 2, 0) / 2; the constant third field
+  // (scale 0) adds nothing, and no curvature along z stays (nearly) none.
+  ExpectTensorNear(combined[0], Diagonal(3, 1, 0), 1e-9);
+  // Point 1: |diag(-4, 1, 0)| and a field without curvature there.
+  ExpectTensorNear(combined[1], Diagonal(4, 1, 0), 1e-9);
+  // The order of the fields does not matter.
+  std::vector<SymTensor> swapped;
+  ASSERT_EQ(IntersectHessians({ h[1], h[0] }, { 2.0, 1.0 }, swapped), "");
+  for (std::size_t p = 0; p < combined.size(); ++p)
+    ExpectTensorNear(swapped[p], combined[p], 1e-12);
+  // One field: its |H| / scale.
+  ASSERT_EQ(IntersectHessians({ h[0] }, { 4.0 }, swapped), "");
+  ExpectTensorNear(swapped[1], Diagonal(1, 0.25, 0), 1e-12);
+  // Nothing to combine anywhere: zero tensors (LpMetric floors them).
+  ASSERT_EQ(IntersectHessians({ h[2] }, { 0.0 }, swapped), "");
+  ExpectTensorNear(swapped[0], Diagonal(0, 0, 0), 0.0);
+}
+
+TEST(SolutionMetric, IntersectedHessiansOfTurnedTensorsHoldBoth)
+{
+  // A Hessian along x and one along a direction at 45 degrees: the
+  // intersection asks at least each one's curvature in its own direction.
+  const double s = std::sqrt(0.5);
+  const SymTensor alongX = Diagonal(8, 0, 0);
+  const SymTensor turned{ 4 * 0.5, 4 * 0.5, 0, 4 * 0.5, 0, 0 }; // 4 (s, s, 0)(s, s, 0)^T
+  std::vector<SymTensor> combined;
+  ASSERT_EQ(IntersectHessians({ { alongX }, { turned } }, { 1.0, 1.0 }, combined), "");
+  const auto along = [&](double x, double y)
+  {
+    const SymTensor& m = combined[0];
+    return m[0] * x * x + m[1] * y * y + 2 * m[3] * x * y;
+  };
+  EXPECT_GE(along(1, 0), 8.0 * (1 - 1e-9));
+  EXPECT_GE(along(s, s), 4.0 * (1 - 1e-9));
+  EXPECT_NEAR(combined[0][2], 0.0, 1e-9); // still nothing along z
+}
+
+TEST(SolutionMetric, TwoFrontsGiveAMetricFineAcrossEach)
+{
+  // Fronts across x and across y: the metric of their intersected Hessians
+  // is fine across x near the first and across y near the second.
+  const TetMesh mesh = PerturbedCube(16);
+  std::vector<SymTensor> hx, hy, combined, m;
+  ASSERT_EQ(RecoverHessians(mesh, Sample(mesh, Front), hx), "");
+  ASSERT_EQ(RecoverHessians(mesh, Sample(mesh, FrontAlongY), hy), "");
+  ASSERT_EQ(IntersectHessians({ hx, hy }, { 2.0, 2.0 }, combined), "");
+  LpMetricOptions options;
+  options.complexity = 5000.0;
+  ASSERT_EQ(LpMetric(mesh, combined, options, m), "");
+  EXPECT_NEAR(ComplexityOf(mesh, m), 5000.0, 1e-6 * 5000.0);
+  int nearX = 0, nearY = 0;
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    const double* x = mesh.PointPtr(p);
+    const double xx = m[p][0], yy = m[p][1];
+    // tanh bends most 0.066 off its centre; away from the other front, and
+    // off the cube's edges along the front (a fit there is one-sided twice).
+    const bool onEdge = (x[2] == 0.0 || x[2] == 1.0) && (x[0] == 0.0 || x[0] == 1.0 ||
+                                                          x[1] == 0.0 || x[1] == 1.0);
+    if (onEdge)
+      continue;
+    if (std::fabs(std::fabs(x[0] - 0.5) - 0.066) < 0.02 && std::fabs(x[1] - 0.5) > 0.3)
+    {
+      EXPECT_GT(xx, 5.0 * yy) << "point " << p;
+      ++nearX;
+    }
+    if (std::fabs(std::fabs(x[1] - 0.5) - 0.066) < 0.02 && std::fabs(x[0] - 0.5) > 0.3)
+    {
+      EXPECT_GT(yy, 5.0 * xx) << "point " << p;
+      ++nearY;
+    }
+  }
+  EXPECT_GT(nearX, 0);
+  EXPECT_GT(nearY, 0);
+}
+
+TEST(SolutionMetric, IntersectedHessiansRefuseBadInput)
+{
+  std::vector<SymTensor> combined;
+  EXPECT_EQ(IntersectHessians({}, {}, combined), "no field to combine");
+  EXPECT_NE(IntersectHessians({ { Diagonal(1, 1, 1) } }, { 1.0, 2.0 }, combined), "");
+  EXPECT_NE(
+    IntersectHessians({ { Diagonal(1, 1, 1) }, {} }, { 1.0, 1.0 }, combined).find("field 1 has 0"),
+    std::string::npos);
+  EXPECT_NE(IntersectHessians({ { Diagonal(1, 1, 1) } }, { -1.0 }, combined).find("scale"),
+    std::string::npos);
+  EXPECT_NE(IntersectHessians({ { Diagonal(1, 1, 1) } },
+              { std::numeric_limits<double>::infinity() }, combined).find("scale"),
+    std::string::npos);
+}
