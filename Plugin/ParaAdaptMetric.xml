@@ -104,7 +104,10 @@
         Complexity (the integral of sqrt(det M), about the number of vertices of the adapted
         mesh). Sizes are clipped to [Hmin, Hmax] when set, the complexity kept. Under MPI the
         complexity is that of the whole mesh, and each piece is fitted with two layers of
-        ghost cells: the metric does not depend on the number of processes.
+        ghost cells: the metric does not depend on the number of processes. With More
+        Solutions, the metric serves every field: each field's |H| is divided by its range
+        over the mesh and the fields' tensors are intersected at every point before the Lp
+        weighting.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -129,6 +132,19 @@
         <Hints>
           <!-- The XML default stands: otherwise the domain picks the first point array,
                often the reader's GlobalPointIds, and the metric would fit the numbering. -->
+          <NoDefault/>
+        </Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="MoreSolutions" command="AddSolution" clean_command="ClearSolutions"
+                            repeat_command="1" number_of_elements_per_command="1"
+                            number_of_elements="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>More 1-component point arrays whose interpolation error the metric must control too, each relative to its own range (none by default).</Documentation>
+        <Hints>
           <NoDefault/>
         </Hints>
       </StringVectorProperty>

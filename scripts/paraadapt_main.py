@@ -65,7 +65,8 @@ def main():
                         "input's (default cube-linear)")
     p.add_argument("--solution", default=None,
                    help="a point array of the input: adapt to the metric of its Hessian (Solution Metric) "
-                        "at --complexity, instead of --metric")
+                        "at --complexity, instead of --metric; several, comma-separated (u,v): a metric "
+                        "that serves each, relative to its range")
     p.add_argument("--norm", type=float, default=2.0, help="with --solution: p of the Lp norm (>= 1)")
     p.add_argument("--complexity", type=float, default=0.0,
                    help="target complexity of the analytic metric, or of the solution's")
@@ -127,10 +128,19 @@ def main():
     else:
         mesh = pa.distribute(reader)
     if args.solution is not None:
-        mesh = SolutionMetric(Input=mesh, Solution=["POINTS", args.solution], Complexity=args.complexity,
+        fields = [f for f in args.solution.split(",") if f]
+        mesh = SolutionMetric(Input=mesh, Solution=["POINTS", fields[0] if fields else ""],
+                              MoreSolutions=fields[1:], Complexity=args.complexity,
                               Norm=args.norm, Hmin=args.hmin, Hmax=args.hmax)
     elif args.metric != "none":
         mesh = AnalyticMetric(Input=mesh, MetricName=args.metric, Complexity=args.complexity)
+
+    # A metric stage that failed (its error is printed above) hands on no
+    # cells: stop before anything is written.
+    mesh.UpdatePipeline()
+    info = mesh.GetDataInformation()
+    if info.GetNumberOfCells() == 0 or "metric" not in mesh.PointData.keys():
+        pa.die("no mesh with a metric to adapt (see the error above); nothing was written")
 
     if args.levels == 0:
         conformity = MetricConformity(Input=mesh, Metric=["POINTS", "metric"])

@@ -22,6 +22,8 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -48,42 +50,59 @@ int vtkSolutionMetricFilter::RequestData(
   vtkMultiProcessController* c =
     this->Controller && this->Controller->GetNumberOfProcesses() > 1 ? this->Controller : nullptr;
   std::string error;
+  // The fields: Solution, then the others by name (the same names on every
+  // rank, for the collective fit below).
   vtkDataArray* solution = this->GetInputArrayToProcess(0, inputVector);
-  if (!solution && input->GetNumberOfCells() == 0)
+  std::vector<std::string> names{ solution && solution->GetName()
+      ? std::string(solution->GetName())
+      : vtkParaAdaptMeshConverter::SelectedArrayName(this, 0) };
+  names.insert(names.end(), this->MoreSolutions.begin(), this->MoreSolutions.end());
+  std::vector<vtkDataArray*> fields;
+  if (input->GetNumberOfCells() > 0) // an empty piece (a rank holding no cells) has no arrays
   {
-    // An empty piece (a rank holding no cells) has no arrays: nothing to fit.
-  }
-  else if (!solution)
-  {
-    error = "no solution point array: set Solution to a 1-component point array";
-  }
-  else if (solution->GetNumberOfComponents() != 1)
-  {
-    error = std::string("the solution array '") + (solution->GetName() ? solution->GetName() : "") +
-      "' has " + std::to_string(solution->GetNumberOfComponents()) + " components, not 1";
-  }
-  else
-  {
-    error = vtkParaAdaptMeshConverter::ArraySizeError(
-      solution, "solution", input->GetNumberOfPoints(), "point");
+    if (!solution)
+      error = "no solution point array: set Solution to a 1-component point array";
+    fields.push_back(solution);
+    for (std::size_t i = 1; i < names.size() && error.empty(); ++i)
+    {
+      fields.push_back(input->GetPointData()->GetArray(names[i].c_str()));
+      if (!fields.back())
+        error = "no point array '" + names[i] + "' for the solutions";
+    }
+    for (std::size_t i = 0; i < fields.size() && error.empty(); ++i)
+    {
+      if (fields[i]->GetNumberOfComponents() != 1)
+        error = "the solution array '" + names[i] + "' has " +
+          std::to_string(fields[i]->GetNumberOfComponents()) + " components, not 1";
+      else
+        error = vtkParaAdaptMeshConverter::ArraySizeError(
+          fields[i], "solution", input->GetNumberOfPoints(), "point");
+    }
   }
   paraadapt::TetMesh mesh;
-  std::vector<double> field;
+  std::vector<std::vector<double>> values(fields.size());
   vtkParaAdaptMeshConverter::Options convert;
   convert.deriveBoundaryTriangles = false;
   convert.requirePositiveTets = true;
   if (error.empty() && input->GetNumberOfCells() > 0 &&
     vtkParaAdaptMeshConverter::ToTetMesh(input, nullptr, convert, mesh, error))
   {
-    field.resize(mesh.NumberOfPoints());
-    for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
-      field[p] = solution->GetComponent(p, 0);
+    for (std::size_t i = 0; i < fields.size(); ++i)
+    {
+      values[i].resize(mesh.NumberOfPoints());
+      for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+        values[i][p] = fields[i]->GetComponent(p, 0);
+    }
   }
-  std::vector<paraadapt::SymTensor> hessians, metric;
+  std::vector<std::vector<paraadapt::SymTensor>> perField(names.size());
   if (!c)
   {
-    if (error.empty())
-      error = paraadapt::RecoverHessians(mesh, field, hessians);
+    for (std::size_t i = 0; i < values.size() && error.empty(); ++i)
+    {
+      error = paraadapt::RecoverHessians(mesh, values[i], perField[i]);
+      if (!error.empty() && names.size() > 1)
+        error = "'" + names[i] + "': " + error;
+    }
   }
   else
   {
@@ -91,15 +110,13 @@ int vtkSolutionMetricFilter::RequestData(
     // Under MPI a point on a piece's boundary would see only its side of its
     // ring: the fit is made on the piece with two layers of ghost cells (the
     // 2-ring of every own point) and matched back by point global id. The
-    // field is checked here first, so that an error names this piece's point.
-    if (error.empty())
-      error = paraadapt::CheckSolution(field, static_cast<paraadapt::Index>(field.size()));
-    hessians.assign(field.size(), paraadapt::SymTensor{ 0, 0, 0, 0, 0, 0 });
+    // fields are checked here first, so that an error names this piece's point.
+    for (std::size_t i = 0; i < values.size() && error.empty(); ++i)
+      error = paraadapt::CheckSolution(values[i], static_cast<paraadapt::Index>(values[i].size()));
     int anyError = error.empty() ? 0 : 1, globalError = anyError;
     c->AllReduce(&anyError, &globalError, 1, vtkCommunicator::MAX_OP);
     if (!globalError)
-      error = this->FitWithGhosts(
-        input, solution && solution->GetName() ? solution->GetName() : "", c, hessians);
+      error = this->FitWithGhosts(input, names, c, perField);
   }
   // Every rank takes part in the sums below, or none: agree on failure first.
   int failed = error.empty() ? 0 : 1, anyFailed = failed;
@@ -115,6 +132,7 @@ int vtkSolutionMetricFilter::RequestData(
   options.complexity = this->Complexity;
   options.hmin = this->Hmin;
   options.hmax = this->Hmax;
+  options.globalMax = [](double v) { return v; };
   if (c)
   {
     options.globalSum = [c](double v) {
@@ -142,7 +160,30 @@ int vtkSolutionMetricFilter::RequestData(
       ++t;
     }
   }
-  error = paraadapt::LpMetric(mesh, hessians, options, metric);
+  // Several fields: each one's curvature relative to its range over the
+  // whole mesh, intersected (one field alone is used as it is).
+  std::vector<paraadapt::SymTensor> hessians, metric;
+  if (perField.size() == 1)
+    hessians = std::move(perField[0]);
+  else
+  {
+    std::vector<double> scales;
+    const std::vector<std::vector<double>> none(names.size()); // an empty piece's
+    const std::vector<std::vector<double>>& own = values.empty() ? none : values;
+    for (const std::vector<double>& v : own)
+    {
+      double high = -std::numeric_limits<double>::infinity(), low = high; // low: -min
+      for (const double x : v)
+      {
+        high = std::max(high, x);
+        low = std::max(low, -x);
+      }
+      scales.push_back(options.globalMax(high) + options.globalMax(low));
+    }
+    error = paraadapt::IntersectHessians(perField, scales, hessians);
+  }
+  if (error.empty())
+    error = paraadapt::LpMetric(mesh, hessians, options, metric);
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
@@ -163,8 +204,8 @@ int vtkSolutionMetricFilter::RequestData(
 }
 
 std::string vtkSolutionMetricFilter::FitWithGhosts(vtkUnstructuredGrid* input,
-  const char* solutionName, vtkMultiProcessController* c,
-  std::vector<paraadapt::SymTensor>& hessians)
+  const std::vector<std::string>& names, vtkMultiProcessController* c,
+  std::vector<std::vector<paraadapt::SymTensor>>& hessians)
 {
   vtkSmartPointer<vtkUnstructuredGrid> withIds = vtkParaAdaptExchange::WithGlobalIds(input, false, c);
   vtkNew<vtkGhostCellsGenerator> ghosts;
@@ -176,35 +217,59 @@ std::string vtkSolutionMetricFilter::FitWithGhosts(vtkUnstructuredGrid* input,
   vtkUnstructuredGrid* ghosted = vtkUnstructuredGrid::SafeDownCast(ghosts->GetOutputDataObject(0));
   vtkDataArray* ids = withIds->GetPointData()->GetGlobalIds();
   vtkDataArray* ghostedIds = ghosted ? ghosted->GetPointData()->GetGlobalIds() : nullptr;
-  vtkDataArray* ghostedSolution =
-    ghosted ? ghosted->GetPointData()->GetArray(solutionName ? solutionName : "") : nullptr;
+  hessians.assign(names.size(), std::vector<paraadapt::SymTensor>(input->GetNumberOfPoints(),
+                                  paraadapt::SymTensor{ 0, 0, 0, 0, 0, 0 }));
   if (input->GetNumberOfCells() == 0)
     return "";
-  if (!ids || !ghostedIds || !ghostedSolution)
-    return "the ghost cells of the piece lack the solution or the point global ids";
+  if (!ids || !ghostedIds)
+    return "the ghost cells of the piece lack the point global ids";
   paraadapt::TetMesh mesh;
   std::string error;
   vtkParaAdaptMeshConverter::Options convert;
   convert.deriveBoundaryTriangles = false;
   if (!vtkParaAdaptMeshConverter::ToTetMesh(ghosted, nullptr, convert, mesh, error))
     return "with ghost cells: " + error;
-  std::vector<double> field(mesh.NumberOfPoints());
-  for (vtkIdType p = 0; p < ghosted->GetNumberOfPoints(); ++p)
-    field[p] = ghostedSolution->GetComponent(p, 0);
-  std::vector<paraadapt::SymTensor> all;
-  error = paraadapt::RecoverHessians(mesh, field, all);
-  if (!error.empty())
-    return "with ghost cells: " + error;
   std::unordered_map<long long, vtkIdType> pointOfId;
   for (vtkIdType p = 0; p < ghosted->GetNumberOfPoints(); ++p)
     pointOfId.emplace(static_cast<long long>(ghostedIds->GetComponent(p, 0)), p);
-  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+  for (std::size_t i = 0; i < names.size(); ++i)
   {
-    const auto found = pointOfId.find(static_cast<long long>(ids->GetComponent(p, 0)));
-    if (found != pointOfId.end())
-      hessians[p] = all[found->second];
+    vtkDataArray* ghostedField = ghosted->GetPointData()->GetArray(names[i].c_str());
+    if (!ghostedField)
+      return "the ghost cells of the piece lack the solution '" + names[i] + "'";
+    std::vector<double> field(mesh.NumberOfPoints());
+    for (vtkIdType p = 0; p < ghosted->GetNumberOfPoints(); ++p)
+      field[p] = ghostedField->GetComponent(p, 0);
+    std::vector<paraadapt::SymTensor> all;
+    error = paraadapt::RecoverHessians(mesh, field, all);
+    if (!error.empty())
+      return "with ghost cells: " + error;
+    for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+    {
+      const auto found = pointOfId.find(static_cast<long long>(ids->GetComponent(p, 0)));
+      if (found != pointOfId.end())
+        hessians[i][p] = all[found->second];
+    }
   }
   return "";
+}
+
+void vtkSolutionMetricFilter::AddSolution(const char* name)
+{
+  if (name && *name)
+  {
+    this->MoreSolutions.emplace_back(name);
+    this->Modified();
+  }
+}
+
+void vtkSolutionMetricFilter::ClearSolutions()
+{
+  if (!this->MoreSolutions.empty())
+  {
+    this->MoreSolutions.clear();
+    this->Modified();
+  }
 }
 
 void vtkSolutionMetricFilter::PrintSelf(ostream& os, vtkIndent indent)
@@ -214,4 +279,8 @@ void vtkSolutionMetricFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Complexity: " << this->Complexity << "\n";
   os << indent << "Hmin: " << this->Hmin << "\n";
   os << indent << "Hmax: " << this->Hmax << "\n";
+  os << indent << "MoreSolutions:";
+  for (const std::string& name : this->MoreSolutions)
+    os << " " << name;
+  os << "\n";
 }

@@ -12,6 +12,11 @@
  * sqrt(det M), about the number of vertices of the adapted mesh; 6 to 10 tets
  * per unit). Sizes are clipped to [Hmin, Hmax] when set, D then found again.
  *
+ * With more fields (AddSolution), each field's |H| is divided by its range
+ * over the whole mesh and the fields' tensors are intersected point by point
+ * before the Lp weighting (IntersectHessians): the metric then controls every
+ * field's interpolation error relative to its own size.
+ *
  * Under MPI the complexity is summed over the ranks, and the Hessians are
  * fitted on each piece with two layers of ghost cells (vtkGhostCellsGenerator),
  * so that a point on a piece's boundary sees its whole 2-ring.
@@ -56,6 +61,15 @@ public:
   ///@}
 
   ///@{
+  /**
+   * More 1-component point arrays whose Hessians the metric must serve too,
+   * beside the Solution array (input array 0). None by default.
+   */
+  void AddSolution(const char* name);
+  void ClearSolutions();
+  ///@}
+
+  ///@{
   /** The controller that sums the complexity over ranks. Default: the global one. */
   void SetController(vtkMultiProcessController*);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
@@ -68,10 +82,10 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
-  /// The Hessians of `input`'s points fitted on the piece with two ghost
-  /// layers (collective); "" or an error.
-  std::string FitWithGhosts(vtkUnstructuredGrid* input, const char* solutionName,
-    vtkMultiProcessController* c, std::vector<std::array<double, 6>>& hessians);
+  /// The Hessians of each named field at `input`'s points, fitted on the
+  /// piece with two ghost layers (collective); "" or an error.
+  std::string FitWithGhosts(vtkUnstructuredGrid* input, const std::vector<std::string>& names,
+    vtkMultiProcessController* c, std::vector<std::vector<std::array<double, 6>>>& hessians);
 
   vtkSolutionMetricFilter(const vtkSolutionMetricFilter&) = delete;
   void operator=(const vtkSolutionMetricFilter&) = delete;
@@ -80,6 +94,7 @@ private:
   double Complexity = 10000.0;
   double Hmin = 0.0;
   double Hmax = 0.0;
+  std::vector<std::string> MoreSolutions;
   vtkMultiProcessController* Controller = nullptr;
 };
 

@@ -271,12 +271,15 @@ TEST(BadInput, RewritingWithoutAMetricLeavesNoStaleSolution)
 
 namespace
 {
-/// Runs SolutionMetric on `grid` with the point array `u`; its error text.
-std::string SolutionMetricErrors(vtkUnstructuredGrid* grid, bool* metricOut = nullptr)
+/// Runs SolutionMetric on `grid` with the point array `u` (and `more`); its
+/// error text.
+std::string SolutionMetricErrors(
+  vtkUnstructuredGrid* grid, bool* metricOut = nullptr, const char* more = nullptr)
 {
   vtkNew<vtkSolutionMetricFilter> filter;
   filter->SetController(nullptr);
   filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+  filter->AddSolution(more);
   filter->SetInputData(grid);
   MessageCapture capture(filter);
   filter->Update();
@@ -327,6 +330,41 @@ TEST(BadInput, SolutionMetricGivesAMetricOnGoodInput)
   auto grid = CubeWithSolution(3);
   bool metric = false;
   EXPECT_EQ(SolutionMetricErrors(grid, &metric), "");
+  EXPECT_TRUE(metric);
+}
+
+TEST(BadInput, SolutionMetricNamesABadSecondSolution)
+{
+  auto grid = CubeWithSolution(3);
+  bool metric = true;
+  std::string errors = SolutionMetricErrors(grid, &metric, "v");
+  EXPECT_NE(errors.find("no point array 'v' for the solutions"), std::string::npos) << errors;
+  EXPECT_FALSE(metric);
+
+  vtkNew<vtkDoubleArray> v;
+  v->SetName("v");
+  v->SetNumberOfComponents(3);
+  v->SetNumberOfTuples(grid->GetNumberOfPoints());
+  v->FillValue(1.0);
+  grid->GetPointData()->AddArray(v);
+  errors = SolutionMetricErrors(grid, &metric, "v");
+  EXPECT_NE(errors.find("the solution array 'v' has 3 components, not 1"), std::string::npos)
+    << errors;
+  EXPECT_FALSE(metric);
+
+  vtkNew<vtkDoubleArray> w;
+  w->SetName("w");
+  w->SetNumberOfTuples(grid->GetNumberOfPoints());
+  w->FillValue(2.0);
+  w->SetValue(7, std::numeric_limits<double>::infinity());
+  grid->GetPointData()->AddArray(w);
+  errors = SolutionMetricErrors(grid, &metric, "w");
+  EXPECT_NE(errors.find("'w': the solution at point 7 is not finite"), std::string::npos) << errors;
+  EXPECT_FALSE(metric);
+
+  // A constant second field adds nothing: the metric of u alone.
+  w->SetValue(7, 2.0);
+  EXPECT_EQ(SolutionMetricErrors(grid, &metric, "w"), "");
   EXPECT_TRUE(metric);
 }
 

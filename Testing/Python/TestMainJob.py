@@ -138,6 +138,11 @@ def refused(arguments, what):
 
 refused(["--input", with_solution, "--solution", "u", "--metric", "cube-linear", "--complexity", "3000",
          "--output", adapted + "x.pvtu"], "--metric with --solution")
+# Several fields: each must be a point array of the input.
+refused(["--input", with_solution, "--solution", "u,nope", "--complexity", "3000",
+         "--output", adapted + "y.pvtu"], "a second --solution field the input lacks")
+if os.path.exists(adapted + "y.pvtu"):
+    pa.die("a refused second --solution field left an output")
 # The same file must not be overwritten without --overwrite.
 refused(["--input", mesh_file, "--output", output], "an existing output without --overwrite")
 # Without --overwrite a directory of the output's stem (where its pieces go)

@@ -41,38 +41,47 @@ def tets_of(piece):
 
 # The complexity over all pieces, by the kernel's quadrature (sqrt(det M)
 # linear over each tet), and the metric of every point by position.
-complexity = 0.0
-by_position = {}
-for r in range(ranks):
-    piece = servermanager.Fetch(metric, r)
-    if piece.GetNumberOfCells() == 0:
-        continue
-    x = vtk_to_numpy(piece.GetPoints().GetData())
-    m = vtk_to_numpy(piece.GetPointData().GetArray("metric"))
-    full = np.zeros((len(m), 3, 3))
-    for k, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2)]):
-        full[:, i, j] = full[:, j, i] = m[:, k]
-    density = np.sqrt(np.linalg.det(full))
-    tets = tets_of(piece)
-    a, b, c, d = (x[tets[:, k]] for k in range(4))
-    volumes = np.abs(np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a))) / 6.0
-    complexity += float(np.sum(volumes * density[tets].mean(axis=1)))
-    for i in range(len(x)):
-        by_position[tuple(np.round(x[i], 12))] = m[i]
-print("complexity over %d ranks %.6g (target %g)" % (ranks, complexity, target))
-table = np.array([list(k) + list(v) for k, v in sorted(by_position.items())])
-if compare:
-    serial = np.load(digest_file)
+def metric_table(proxy):
+    complexity = 0.0
+    by_position = {}
+    for r in range(ranks):
+        piece = servermanager.Fetch(proxy, r)
+        if piece.GetNumberOfCells() == 0:
+            continue
+        x = vtk_to_numpy(piece.GetPoints().GetData())
+        m = vtk_to_numpy(piece.GetPointData().GetArray("metric"))
+        full = np.zeros((len(m), 3, 3))
+        for k, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2)]):
+            full[:, i, j] = full[:, j, i] = m[:, k]
+        density = np.sqrt(np.linalg.det(full))
+        tets = tets_of(piece)
+        a, b, c, d = (x[tets[:, k]] for k in range(4))
+        volumes = np.abs(np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a))) / 6.0
+        complexity += float(np.sum(volumes * density[tets].mean(axis=1)))
+        for i in range(len(x)):
+            by_position[tuple(np.round(x[i], 12))] = m[i]
+    return complexity, np.array([list(k) + list(v) for k, v in sorted(by_position.items())])
+
+
+def compare_with_serial(table, digest, what):
+    """The metric on the points of the serial one, equal to 1e-9 (recorded on 1 rank)."""
+    if not compare:
+        np.save(digest, table)
+        return
+    serial = np.load(digest)
     if serial.shape != table.shape or np.abs(serial[:, :3] - table[:, :3]).max() > 0:
-        failures.append("the %d-rank metric is not on the points of the serial one" % ranks)
-    else:
-        scale = np.abs(serial[:, 3:]).max(axis=1)
-        worst = float((np.abs(serial[:, 3:] - table[:, 3:]).max(axis=1) / scale).max())
-        print("metric with %d ranks against 1 rank: largest relative difference %.3g" % (ranks, worst))
-        if worst > 1e-9:
-            failures.append("the metric depends on the number of ranks (%.3g)" % worst)
-else:
-    np.save(digest_file, table)
+        failures.append("the %d-rank %s is not on the points of the serial one" % (ranks, what))
+        return
+    scale = np.abs(serial[:, 3:]).max(axis=1)
+    worst = float((np.abs(serial[:, 3:] - table[:, 3:]).max(axis=1) / scale).max())
+    print("%s with %d ranks against 1 rank: largest relative difference %.3g" % (what, ranks, worst))
+    if worst > 1e-9:
+        failures.append("the %s depends on the number of ranks (%.3g)" % (what, worst))
+
+
+complexity, table = metric_table(metric)
+print("complexity over %d ranks %.6g (target %g)" % (ranks, complexity, target))
+compare_with_serial(table, digest_file, "metric")
 if abs(complexity / target - 1.0) > 1e-6:
     failures.append("the metric's complexity is %.6g, not %g" % (complexity, target))
 
@@ -92,6 +101,38 @@ if compare and ranks > 1:
         failures.append("with the other ranks empty, the first rank's metric is not the serial one")
     else:
         print("with %d ranks, all cells on the first: the serial metric" % ranks)
+
+# Two fields, fronts across x and across y, the second 100 times larger: the
+# metric must be fine across each front (each field counts relative to its
+# own range), with the target complexity, the same on any number of ranks.
+both = Calculator(Input=field, ResultArrayName="v", Function="100*tanh(20*(coordsY-0.5))")
+two = SolutionMetric(Input=both, Solution=["POINTS", "u"], MoreSolutions=["v"], Complexity=target)
+two.UpdatePipeline()
+complexity_two, table_two = metric_table(two)
+print("two fields: complexity %.6g (target %g)" % (complexity_two, target))
+if abs(complexity_two / target - 1.0) > 1e-6:
+    failures.append("the two fields' metric has the complexity %.6g, not %g" % (complexity_two, target))
+compare_with_serial(table_two, digest_file.replace(".npy", "-two.npy"), "two fields' metric")
+# The mesh is 0.1 wide in x and y, so the fits smooth the fronts: measure
+# against the one-field metric of u (table), which sees the x front only.
+x, m, one = table_two[:, :3], table_two[:, 3:], table[:, 3:]
+# tanh(20 s) bends most 0.033 off its centre; off the other front.
+across_x = (np.abs(np.abs(x[:, 0] - 0.5) - 0.033) < 0.015) & (np.abs(x[:, 1] - 0.5) > 0.3)
+across_y = (np.abs(np.abs(x[:, 1] - 0.5) - 0.033) < 0.015) & (np.abs(x[:, 0] - 0.5) > 0.3)
+two_x, one_x = (np.median(t[across_x, 0] / t[across_x, 1]) for t in (m, one))
+two_y, one_y = (np.median(t[across_y, 1] / t[across_y, 0]) for t in (m, one))
+print("M_xx / M_yy across the x front (%d points): %.2f with both fields, %.2f with u alone; "
+      "M_yy / M_xx across the y front (%d): %.2f, %.2f" % (across_x.sum(), two_x, one_x,
+                                                          across_y.sum(), two_y, one_y))
+if not (across_x.sum() > 0 and across_y.sum() > 0 and two_x > 1.2 and two_y > 1.2 and
+        two_x > 0.5 * one_x and two_y > 2.0 * one_y):
+    failures.append("the two fields' metric is not finer across both fronts")
+missing = SolutionMetric(Input=both, Solution=["POINTS", "u"], MoreSolutions=["no-such-array"],
+                         Complexity=target)
+missing.UpdatePipeline()
+out = servermanager.Fetch(missing)
+if out is not None and out.GetPointData().GetArray("metric") is not None:
+    failures.append("a missing second solution array gave a metric")
 
 # Adapted to it, the mesh is fine at the front and coarse away from it.
 remesh = CavityRemesh(Input=metric, Metric=["POINTS", "metric"])
