@@ -234,21 +234,22 @@ TEST(CavityRemesh, EachPartIsRemeshedAndKeepsItsArray)
   vtkDataArray* part = out->GetCellData()->GetArray("partition");
   ASSERT_NE(part, nullptr);
   ASSERT_EQ(part->GetNumberOfTuples(), out->GetNumberOfCells());
-  // Every tet's part is the side of x = 0.5 it lies on (the plane between
-  // the parts is kept).
+  // Every cell's part is the side of x = 0.5 it lies on (the plane between
+  // the parts is kept): the tets', and the surface triangles' (their tet's).
+  int triangles = 0;
   for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
   {
-    if (out->GetCellType(c) != VTK_TETRA)
-      continue;
     double centre = 0, x[3];
     vtkIdList* ids = out->GetCell(c)->GetPointIds();
-    for (int k = 0; k < 4; ++k)
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
       out->GetPoint(ids->GetId(k), x);
-      centre += x[0] / 4;
+      centre += x[0] / ids->GetNumberOfIds();
     }
+    triangles += out->GetCellType(c) == VTK_TRIANGLE;
     ASSERT_EQ(part->GetTuple1(c), centre < 0.5 ? 4 : 9) << "cell " << c;
   }
+  EXPECT_GT(triangles, 0);
   vtkStringArray* report =
     vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("remesh report"));
   ASSERT_NE(report, nullptr);
