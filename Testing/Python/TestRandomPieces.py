@@ -11,6 +11,7 @@ Then the level loop (ParallelAdapt) from the same scattered pieces: its
 
     mpiexec -n 2 pvbatch TestRandomPieces.py <plugin> <seeds> <cells per side> <out dir>
 """
+import builtins  # paraview.simple's names shadow max
 import os
 import sys
 from random import Random
@@ -87,6 +88,14 @@ for c in range(len(tets)):
     if cluster == 0 or c %% (6 * cluster) == 0:
         r = rng.randrange(ranks)
     owner.append(r)
+# Parts for Remesh Each Part: four, cell by cell or by cluster, from their
+# own generator (the owners above stay as they were).
+part_rng = random.Random(7919 + seed)
+part = []
+for c in range(len(tets)):
+    if cluster == 0 or c %% (6 * cluster) == 0:
+        p = 3 * part_rng.randrange(4) + 1
+    part.append(p)
 # Boundary faces (faces of one tet), outward, with the ref of their plane.
 faces = {}
 for c, t in enumerate(tets):
@@ -125,15 +134,32 @@ out.GetPointData().SetGlobalIds(ids)
 out.Allocate(len(mine) + len(triangles))
 refs = vtkIntArray()
 refs.SetName("ref")
+parts = vtkIntArray()
+parts.SetName("partition")
 for c in mine:
     out.InsertNextCell(VTK_TETRA, 4, [local[v] for v in tets[c]])
     refs.InsertNextValue(0)
+    parts.InsertNextValue(part[c])
 for tri, ref, o in triangles:
     if o == rank:
         out.InsertNextCell(VTK_TRIANGLE, 3, [local[v] for v in tri])
         refs.InsertNextValue(ref)
+        parts.InsertNextValue(0)
 out.GetCellData().AddArray(refs)
+out.GetCellData().AddArray(parts)
 """
+
+
+def part_volumes(proxy):
+    """The volume of each part over every rank's tets."""
+    volumes = {}
+    for r in range(ranks):
+        piece = servermanager.Fetch(proxy, r)
+        array = piece.GetCellData().GetArray("partition")
+        for c, v in pa.tet_volumes(piece):
+            key = int(array.GetValue(c))
+            volumes[key] = volumes.get(key, 0.0) + v
+    return volumes
 
 
 def piece_volumes(proxy):
@@ -180,6 +206,26 @@ for seed in range(seeds):
         pa.die("%s: %d global ids name different points (e.g. %d)" % (what, len(clashes), clashes[0]))
     Delete(conformity)
     Delete(remesh)
+    # Each part on its own (2 threads): the part faces cross the ranks' cuts
+    # along single edges and points too. Valid, and every part keeps its volume.
+    each = CavityRemesh(Input=metric, Metric=["POINTS", "metric"], RemeshEachPart=1, NumberOfThreads=2)
+    each.UpdatePipeline()
+    conformity = MetricConformity(Input=each, Metric=["POINTS", "metric"])
+    conformity.PrintReport = 0
+    report, valid = pa.conformity_report(conformity)
+    if not valid:
+        if rank == 0:
+            print(report, end="")
+        pa.die("%s: the union of the remeshed parts is not valid (see the validity line)" % what)
+    before, after = part_volumes(metric), part_volumes(each)
+    worst = builtins.max(abs(before[p] - after.get(p, 0.0)) for p in before)
+    if rank == 0:
+        print("%s: each part remeshed, valid, %d parts, largest volume change %.2e"
+              % (what, len(before), worst))
+    if sorted(before) != sorted(after) or worst > 1e-9:
+        pa.die("%s: the parts' volumes changed (%s against %s)" % (what, after, before))
+    Delete(conformity)
+    Delete(each)
     # The level loop from the same scattered pieces: its own partition (cut,
     # distributed correction, moved cells) must mend them.
     pvtu = os.path.join(out_dir, "random-%d.pvtu" % seed)
