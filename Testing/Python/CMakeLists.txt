@@ -91,9 +91,11 @@ foreach(ranks 1 2)
     RANKS ${ranks} ARGS ${plugin} "${data}/cube-linear-00.mesh" 5)
 endforeach()
 # Scattered pieces: a shaken 4^3 cube's cells dealt to 2 ranks at random (one
-# by one or in clusters), six seeds; CavityRemesh, then ParallelAdapt from the
-# same pieces, must give a valid union that tiles the cube once. By hand,
-# more seeds and larger cubes: 30 seeds of a 6^3 cube pass on 2 ranks.
+# by one or in clusters), six seeds; CavityRemesh (and with Remesh Each Part
+# on four random parts), then ParallelAdapt from the same pieces, must give a
+# valid union that tiles the cube once. By hand, more seeds and larger cubes:
+# 30 seeds of a 6^3 cube pass on 2 ranks; with the parts, 20 seeds of 5^3 on 2
+# ranks and 10 of 4^3 on 3.
 paraadapt_add_pvbatch_test(Pvbatch.RandomPieces.2ranks TestRandomPieces.py RANKS 2
   ARGS ${plugin} 6 4 "${out}/RandomPieces")
 set_tests_properties(Pvbatch.RandomPieces.2ranks PROPERTIES TIMEOUT 300)
