@@ -26,6 +26,8 @@
 
 #include <algorithm>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <vector>
 #include <sstream>
 #include <string>
@@ -132,8 +134,12 @@ int vtkCavityRemeshFilter::RequestData(
   if (!this->PartOfCell.empty())
   {
     // The parts as they came in, for colouring and for the next filter.
+    // Under the array's name, unless that would replace the output's refs.
+    std::string name = vtkParaAdaptMeshConverter::SelectedArrayName(this, 1);
+    if (name.empty() || name == vtkParaAdaptMeshConverter::RefArrayName())
+      name = "partition";
     vtkNew<vtkIntArray> parts;
-    parts->SetName(vtkParaAdaptMeshConverter::SelectedArrayName(this, 1).c_str());
+    parts->SetName(name.c_str());
     parts->SetNumberOfTuples(static_cast<vtkIdType>(this->PartOfCell.size()));
     std::copy(this->PartOfCell.begin(), this->PartOfCell.end(), parts->GetPointer(0));
     output->GetCellData()->AddArray(parts);
@@ -215,7 +221,8 @@ bool vtkCavityRemeshFilter::AdaptPiece(
   options.verbosity = this->Verbosity;
   options.log = &std::cout;
   // With threads, parts call it from their workers: those only look at the
-  // abort flag (progress events are for the thread that runs the pipeline).
+  // abort flag (progress events are for the thread that runs the pipeline,
+  // which waits for the workers: no events until the parts are done).
   const std::thread::id pipelineThread = std::this_thread::get_id();
   options.progress = [this, pipelineThread](double fraction) {
     if (std::this_thread::get_id() != pipelineThread)
@@ -232,7 +239,19 @@ bool vtkCavityRemeshFilter::AdaptPiece(
     const int threads = this->NumberOfThreads > 0
       ? this->NumberOfThreads
       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    paraadapt::PartsRemeshResult parts = paraadapt::RemeshParts(mesh, part, options, threads);
+    paraadapt::PartsRemeshResult parts;
+    try
+    {
+      parts = paraadapt::RemeshParts(mesh, part, options, threads);
+    }
+    catch (const std::bad_alloc&)
+    {
+      parts.error = "out of memory while remeshing the parts (each part is a copy: try fewer threads)";
+    }
+    catch (const std::exception& e)
+    {
+      parts.error = e.what();
+    }
     result.ok = parts.ok;
     result.error = parts.error;
     result.aborted = parts.aborted;

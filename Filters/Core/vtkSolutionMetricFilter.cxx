@@ -178,7 +178,10 @@ int vtkSolutionMetricFilter::RequestData(
         high = std::max(high, x);
         low = std::max(low, -x);
       }
-      scales.push_back(options.globalMax(high) + options.globalMax(low));
+      // An empty mesh has no range (0: LpMetric then says why), and a range
+      // past the largest double is the largest double.
+      const double range = options.globalMax(high) + options.globalMax(low);
+      scales.push_back(range >= 0.0 ? std::min(range, std::numeric_limits<double>::max()) : 0.0);
     }
     error = paraadapt::IntersectHessians(perField, scales, hessians);
   }
@@ -217,9 +220,12 @@ std::string vtkSolutionMetricFilter::FitWithGhosts(vtkUnstructuredGrid* input,
   vtkUnstructuredGrid* ghosted = vtkUnstructuredGrid::SafeDownCast(ghosts->GetOutputDataObject(0));
   vtkDataArray* ids = withIds->GetPointData()->GetGlobalIds();
   vtkDataArray* ghostedIds = ghosted ? ghosted->GetPointData()->GetGlobalIds() : nullptr;
-  hessians.assign(names.size(), std::vector<paraadapt::SymTensor>(input->GetNumberOfPoints(),
-                                  paraadapt::SymTensor{ 0, 0, 0, 0, 0, 0 }));
-  if (input->GetNumberOfCells() == 0)
+  // One Hessian per point of the piece's kernel mesh: none on a piece
+  // without cells (even if it has points), as LpMetric expects there.
+  const vtkIdType points = input->GetNumberOfCells() > 0 ? input->GetNumberOfPoints() : 0;
+  hessians.assign(
+    names.size(), std::vector<paraadapt::SymTensor>(points, paraadapt::SymTensor{ 0, 0, 0, 0, 0, 0 }));
+  if (points == 0)
     return "";
   if (!ids || !ghostedIds)
     return "the ghost cells of the piece lack the point global ids";

@@ -135,7 +135,8 @@ bool AdaptPart(TetMesh& part, const LevelAdaptOptions& options, int level, int p
  * negative-ref triangles on faces that became interior are dropped, so cuts
  * between merged pieces vanish while faces against finished pieces stay
  * constrained. With `droppedRef` negative, only the triangles of that ref are
- * dropped so (the other constrained ones stay where they are). The pieces are
+ * dropped from faces that became interior; other constrained triangles stay
+ * wherever they are. The pieces are
  * released as they are read. Adjacency is built.
  */
 TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces, int droppedRef = 0);

@@ -16,6 +16,7 @@ namespace paraadapt
 struct PartsRemeshResult
 {
   bool ok = false;      // false: `mesh` is as it was (bad part ids, or a part refused)
+                        // but for its adjacency
   bool aborted = false; // progress returned false: each part stopped at its next pass
   std::string error;    // names the problem and the first offending id
   std::vector<int> partValues;           // the parts' values, increasing
@@ -48,7 +49,7 @@ struct PartsRemeshResult
  *
  * Needs adjacency (built if missing). On a part value < 0, a part array of
  * another size than the tet slots, or a part the remesher refuses, `ok` is
- * false and `mesh` is unchanged. Memory: the parts are copies of the mesh
+ * false and `mesh` is unchanged (but for its adjacency, which may be built). Memory: the parts are copies of the mesh
  * while they are remeshed.
  */
 PartsRemeshResult RemeshParts(TetMesh& mesh, const std::vector<int>& part,

@@ -272,9 +272,9 @@ TEST(BadInput, RewritingWithoutAMetricLeavesNoStaleSolution)
 namespace
 {
 /// Runs SolutionMetric on `grid` with the point array `u` (and `more`); its
-/// error text.
-std::string SolutionMetricErrors(
-  vtkUnstructuredGrid* grid, bool* metricOut = nullptr, const char* more = nullptr)
+/// error text, and in `metricArray` (if given) the output's metric.
+std::string SolutionMetricErrors(vtkUnstructuredGrid* grid, bool* metricOut = nullptr,
+  const char* more = nullptr, vtkSmartPointer<vtkDataArray>* metricArray = nullptr)
 {
   vtkNew<vtkSolutionMetricFilter> filter;
   filter->SetController(nullptr);
@@ -285,6 +285,8 @@ std::string SolutionMetricErrors(
   filter->Update();
   if (metricOut)
     *metricOut = filter->GetOutput()->GetPointData()->GetArray("metric") != nullptr;
+  if (metricArray)
+    *metricArray = filter->GetOutput()->GetPointData()->GetArray("metric");
   return capture.Errors();
 }
 
@@ -362,10 +364,18 @@ TEST(BadInput, SolutionMetricNamesABadSecondSolution)
   EXPECT_NE(errors.find("'w': the solution at point 7 is not finite"), std::string::npos) << errors;
   EXPECT_FALSE(metric);
 
-  // A constant second field adds nothing: the metric of u alone.
+  // A constant second field adds nothing: the metric of u alone (to the
+  // rounding of the complexity's fixed point).
   w->SetValue(7, 2.0);
-  EXPECT_EQ(SolutionMetricErrors(grid, &metric, "w"), "");
-  EXPECT_TRUE(metric);
+  vtkSmartPointer<vtkDataArray> alone, both;
+  EXPECT_EQ(SolutionMetricErrors(grid, &metric, nullptr, &alone), "");
+  EXPECT_EQ(SolutionMetricErrors(grid, &metric, "w", &both), "");
+  ASSERT_TRUE(alone && both);
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+    for (int k = 0; k < 6; ++k)
+      ASSERT_NEAR(both->GetComponent(p, k), alone->GetComponent(p, k),
+        1e-8 * std::abs(alone->GetComponent(p, 0)) + 1e-12)
+        << "point " << p << " component " << k;
 }
 
 // Found by a review: a solution on cells, a non-symmetric full metric, a

@@ -284,3 +284,53 @@ TEST(CavityRemesh, EachPartNeedsAGoodPartitionArray)
     << errors;
   EXPECT_EQ(out->GetNumberOfCells(), 0);
 }
+
+TEST(CavityRemesh, APartitionArrayNamedRefLeavesTheRefsAlone)
+{
+  // The regions (tet refs 4 and 9, by x halves) as the parts: the output's
+  // `ref` keeps the regions and the surface refs, the parts go to `partition`.
+  auto grid = MakeCube(3);
+  Coarsen(grid, 0.25);
+  vtkDataArray* refs = grid->GetCellData()->GetArray("ref");
+  ASSERT_NE(refs, nullptr);
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) != VTK_TETRA)
+      continue;
+    double centre = 0, x[3];
+    vtkIdList* ids = grid->GetCell(c)->GetPointIds();
+    for (int k = 0; k < 4; ++k)
+    {
+      grid->GetPoint(ids->GetId(k), x);
+      centre += x[0] / 4;
+    }
+    refs->SetTuple1(c, centre < 0.5 ? 4 : 9);
+  }
+  vtkNew<vtkCavityRemeshFilter> filter;
+  filter->SetController(nullptr);
+  filter->SetInputData(grid);
+  filter->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "ref");
+  filter->SetRemeshEachPart(true);
+  MessageCapture capture(filter);
+  filter->Update();
+  ASSERT_EQ(capture.Errors(), "");
+  vtkUnstructuredGrid* out = filter->GetOutput();
+  vtkDataArray* outRefs = out->GetCellData()->GetArray("ref");
+  vtkDataArray* parts = out->GetCellData()->GetArray("partition");
+  ASSERT_NE(outRefs, nullptr);
+  ASSERT_NE(parts, nullptr);
+  int triangles = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    const double ref = outRefs->GetTuple1(c), part = parts->GetTuple1(c);
+    EXPECT_TRUE(part == 4 || part == 9) << "cell " << c;
+    if (out->GetCellType(c) == VTK_TETRA)
+      EXPECT_EQ(ref, part) << "cell " << c;
+    else
+    {
+      ++triangles;
+      EXPECT_TRUE(ref >= 1 && ref <= 6) << "triangle " << c << " has ref " << ref;
+    }
+  }
+  EXPECT_GT(triangles, 0);
+}
