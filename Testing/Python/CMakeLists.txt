@@ -55,6 +55,10 @@ paraadapt_add_pvbatch_test(Pvbatch.SolutionMetric.2ranks TestSolutionMetric.py
   RANKS 2 ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb" "${out}/solution-metric.npy" --compare)
 set_tests_properties(Pvbatch.SolutionMetric.1ranks PROPERTIES FIXTURES_SETUP solution_metric)
 set_tests_properties(Pvbatch.SolutionMetric.2ranks PROPERTIES FIXTURES_REQUIRED solution_metric)
+# A rank with points but no cells: it hung the others in a collective once.
+paraadapt_add_pvbatch_test(Pvbatch.SolutionMetricPointsOnlyRank.2ranks
+  TestSolutionMetricPointsOnlyRank.py RANKS 2 ARGS ${plugin})
+set_tests_properties(Pvbatch.SolutionMetricPointsOnlyRank.2ranks PROPERTIES TIMEOUT 60)
 # The array selections of filters made in a script before their input ran, and
 # the README's pvbatch example as written.
 paraadapt_add_pvbatch_test(Pvbatch.ScriptDefaults TestScriptDefaults.py
