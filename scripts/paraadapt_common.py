@@ -74,12 +74,13 @@ def conformity_report(proxy):
     return text, valid
 
 
-def print_report_or_die(conformity, rank, what):
-    """Prints the report of a MetricConformity proxy on rank 0 and ends the
-    test if `what` (the mesh it measures) is not valid."""
+def print_report_or_die(conformity, rank, what, always=True):
+    """Prints the report of a MetricConformity proxy on rank 0 (only when the
+    mesh is not valid, if not `always`) and ends the test if `what` (the mesh
+    it measures) is not valid."""
     conformity.PrintReport = 0
     report, valid = conformity_report(conformity)
-    if rank == 0:
+    if rank == 0 and (always or not valid):
         print(report, end="")
     if not valid:
         die("%s is not valid (see the validity line)" % what)

@@ -189,12 +189,7 @@ for seed in range(seeds):
     what = "seed %d (%s, %s at %g)" % (seed, "cell by cell" if cluster == 0 else
                                        "clusters of %d cubes" % cluster, metric_name, complexity)
     conformity = MetricConformity(Input=remesh, Metric=["POINTS", "metric"])
-    conformity.PrintReport = 0
-    report, valid = pa.conformity_report(conformity)
-    if not valid:
-        if rank == 0:
-            print(report, end="")
-        pa.die("%s: the remeshed union is not valid (see the validity line)" % what)
+    pa.print_report_or_die(conformity, rank, "%s: the remeshed union" % what, always=False)
     total, where = piece_volumes(remesh)
     clashes = [g for g, points in where.items() if len(points) > 1]
     cells = [servermanager.Fetch(remesh, r).GetNumberOfCells() for r in range(ranks)]
@@ -211,12 +206,8 @@ for seed in range(seeds):
     each = CavityRemesh(Input=metric, Metric=["POINTS", "metric"], RemeshEachPart=1, NumberOfThreads=2)
     each.UpdatePipeline()
     conformity = MetricConformity(Input=each, Metric=["POINTS", "metric"])
-    conformity.PrintReport = 0
-    report, valid = pa.conformity_report(conformity)
-    if not valid:
-        if rank == 0:
-            print(report, end="")
-        pa.die("%s: the union of the remeshed parts is not valid (see the validity line)" % what)
+    pa.print_report_or_die(conformity, rank, "%s: the union of the remeshed parts" % what,
+                           always=False)
     before, after = part_volumes(metric), part_volumes(each)
     worst = builtins.max(abs(before[p] - after.get(p, 0.0)) for p in before)
     if rank == 0:
