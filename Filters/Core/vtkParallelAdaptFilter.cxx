@@ -412,6 +412,23 @@ int vtkParallelAdaptFilter::RequestData(
     vtkErrorMacro(<< (error.empty() ? "another rank has bad input: see its message" : error));
     return 0;
   }
+  // No tets on any rank (an upstream filter that failed hands on an empty
+  // mesh): nothing to adapt, and an empty output must not replace the user's.
+  long long tets = 0;
+  for (vtkIdType i = 0; i < input->GetNumberOfCells(); ++i)
+    tets += input->GetCellType(i) == VTK_TETRA;
+  if (c)
+  {
+    long long all = tets;
+    c->AllReduce(&tets, &all, 1, vtkCommunicator::SUM_OP);
+    tets = all;
+  }
+  if (tets == 0)
+  {
+    vtkErrorMacro("the input has no tets (did a filter before this one fail?): nothing was "
+                  "written, and a previous output is as it was");
+    return 0;
+  }
   // ---- the scratch directory, once the input is known to be good ----
   if (rank == 0)
   {
@@ -444,15 +461,6 @@ int vtkParallelAdaptFilter::RequestData(
   const int threads = this->ThreadsPerRank;
   // One level only: it is the last, remeshed as one part (gathered on rank 0).
   // Never more parts than tets (a coarse input on many cores).
-  long long tets = 0;
-  for (vtkIdType i = 0; i < source->GetNumberOfCells(); ++i)
-    tets += source->GetCellType(i) == VTK_TETRA;
-  if (c)
-  {
-    long long all = tets;
-    c->AllReduce(&tets, &all, 1, vtkCommunicator::SUM_OP);
-    tets = all;
-  }
   const int firstParts = this->MaximumNumberOfLevels == 1
     ? 1
     : static_cast<int>(std::max<long long>(1, std::min<long long>(ranks * threads, tets)));

@@ -237,6 +237,13 @@ failing.UpdatePipeline()
 if rank == 0 and (open(pvtu).read() != before or sorted(os.listdir(os.path.join(out_dir, "adapted"))) != listing
                   or os.path.exists(os.path.join(out_dir, "adapted.partial"))):
     failures.append("a failed run with Overwrite changed the previous output")
+# An input without tets (as an upstream filter that failed hands on) is an
+# error, and the previous output stays, even with Overwrite.
+nothing = Threshold(Input=metric, Scalars=["POINTS", "metric"], LowerThreshold=1e30, UpperThreshold=1e31)
+emptied = ParallelAdapt(Input=nothing, Metric=["POINTS", "metric"], FileName=pvtu, Overwrite=1)
+emptied.UpdatePipeline()
+if rank == 0 and (open(pvtu).read() != before or sorted(os.listdir(os.path.join(out_dir, "adapted"))) != listing):
+    failures.append("an input without tets replaced the previous output")
 # A run whose last step fails leaves the previous output whole, its single
 # file too: here a directory stands where the new .pvtu's temporary goes, so
 # writing it fails after every piece is on disk.
