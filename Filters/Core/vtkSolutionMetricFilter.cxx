@@ -94,25 +94,26 @@ int vtkSolutionMetricFilter::RequestData(
         values[i][p] = fields[i]->GetComponent(p, 0);
     }
   }
+  // The fields' values are checked here, on the piece as given, so that an
+  // error names this piece's point (and the field, when there are several).
+  for (std::size_t i = 0; i < values.size() && error.empty(); ++i)
+  {
+    error = paraadapt::CheckSolution(values[i], static_cast<paraadapt::Index>(values[i].size()));
+    if (!error.empty() && names.size() > 1)
+      error = "'" + names[i] + "': " + error;
+  }
   std::vector<std::vector<paraadapt::SymTensor>> perField(names.size());
   if (!c)
   {
     for (std::size_t i = 0; i < values.size() && error.empty(); ++i)
-    {
       error = paraadapt::RecoverHessians(mesh, values[i], perField[i]);
-      if (!error.empty() && names.size() > 1)
-        error = "'" + names[i] + "': " + error;
-    }
   }
   else
   {
     // Collective: every rank comes here, with or without an error.
     // Under MPI a point on a piece's boundary would see only its side of its
     // ring: the fit is made on the piece with two layers of ghost cells (the
-    // 2-ring of every own point) and matched back by point global id. The
-    // fields are checked here first, so that an error names this piece's point.
-    for (std::size_t i = 0; i < values.size() && error.empty(); ++i)
-      error = paraadapt::CheckSolution(values[i], static_cast<paraadapt::Index>(values[i].size()));
+    // 2-ring of every own point) and matched back by point global id.
     int anyError = error.empty() ? 0 : 1, globalError = anyError;
     c->AllReduce(&anyError, &globalError, 1, vtkCommunicator::MAX_OP);
     if (!globalError)
