@@ -111,7 +111,9 @@ int vtkCavityRemeshFilter::RequestData(
   // A rank without cells has nothing to adapt, but takes part in the
   // collective steps below.
   const bool empty = input->GetNumberOfCells() == 0;
-  bool ok = empty || this->AdaptPiece(input, ranks, mesh, result);
+  std::vector<int> partOfCell;
+  std::vector<std::string> partReport;
+  bool ok = empty || this->AdaptPiece(input, ranks, mesh, result, partOfCell, partReport);
   if (ranks > 1)
   {
     // Every rank learns whether one failed, so none waits for it below.
@@ -131,7 +133,7 @@ int vtkCavityRemeshFilter::RequestData(
   }
   vtkParaAdaptMeshConverter::FromTetMesh(mesh, output);
   InterpolatePointArrays(input, output, this->GetInputArrayToProcess(0, input)->GetName());
-  if (!this->PartOfCell.empty())
+  if (!partOfCell.empty())
   {
     // The parts as they came in, for colouring and for the next filter.
     // Under the array's name, unless that would replace the output's refs.
@@ -140,15 +142,15 @@ int vtkCavityRemeshFilter::RequestData(
       name = "partition";
     vtkNew<vtkIntArray> parts;
     parts->SetName(name.c_str());
-    parts->SetNumberOfTuples(static_cast<vtkIdType>(this->PartOfCell.size()));
-    std::copy(this->PartOfCell.begin(), this->PartOfCell.end(), parts->GetPointer(0));
+    parts->SetNumberOfTuples(static_cast<vtkIdType>(partOfCell.size()));
+    std::copy(partOfCell.begin(), partOfCell.end(), parts->GetPointer(0));
     output->GetCellData()->AddArray(parts);
   }
   vtkNew<vtkStringArray> report;
   report->SetName("remesh report");
   for (const auto& pass : result.passes)
     report->InsertNextValue(paraadapt::FormatPassCounts(pass));
-  for (const std::string& line : this->PartReport)
+  for (const std::string& line : partReport)
     report->InsertNextValue(line);
   std::ostringstream summary;
   summary << result.inputTets << " tets in, " << result.outputTets << " tets out, "
@@ -159,8 +161,9 @@ int vtkCavityRemeshFilter::RequestData(
   return 1;
 }
 
-bool vtkCavityRemeshFilter::AdaptPiece(
-  vtkUnstructuredGrid* input, int ranks, paraadapt::TetMesh& mesh, paraadapt::RemeshResult& result)
+bool vtkCavityRemeshFilter::AdaptPiece(vtkUnstructuredGrid* input, int ranks,
+  paraadapt::TetMesh& mesh, paraadapt::RemeshResult& result, std::vector<int>& partOfCell,
+  std::vector<std::string>& partReport)
 {
   vtkDataArray* metric = this->GetInputArrayToProcess(0, input);
   if (!metric)
@@ -230,8 +233,6 @@ bool vtkCavityRemeshFilter::AdaptPiece(
     this->UpdateProgress(0.95 * fraction);
     return !this->CheckAbort();
   };
-  this->PartOfCell.clear();
-  this->PartReport.clear();
   if (!partition)
     result = paraadapt::Remesh(mesh, options);
   else
@@ -258,12 +259,12 @@ bool vtkCavityRemeshFilter::AdaptPiece(
     result.inputTets = parts.inputTets;
     result.outputTets = parts.outputTets;
     result.seconds = parts.seconds;
-    this->PartOfCell = std::move(parts.partOfTet);
-    this->PartOfCell.insert(
-      this->PartOfCell.end(), parts.partOfTriangle.begin(), parts.partOfTriangle.end());
+    partOfCell = std::move(parts.partOfTet);
+    partOfCell.insert(
+      partOfCell.end(), parts.partOfTriangle.begin(), parts.partOfTriangle.end());
     for (std::size_t k = 0; k < parts.parts.size(); ++k)
       for (const paraadapt::RemeshPassCounts& pass : parts.parts[k].passes)
-        this->PartReport.push_back(
+        partReport.push_back(
           "part " + std::to_string(parts.partValues[k]) + ": " + paraadapt::FormatPassCounts(pass));
   }
   if (!result.ok)

@@ -117,12 +117,11 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// Converts, freezes the piece's cut faces and remeshes; false on bad input.
+  /// With RemeshEachPart, `partOfCell` gets the part of each output tet, then
+  /// of each triangle, and `partReport` the lines of the parts' passes.
   bool AdaptPiece(vtkUnstructuredGrid* input, int ranks, paraadapt::TetMesh& mesh,
-    paraadapt::RemeshResult& result);
-  /// With RemeshEachPart, the part of each output tet and triangle; the
-  /// remesher's report of each part.
-  std::vector<int> PartOfCell;
-  std::vector<std::string> PartReport;
+    paraadapt::RemeshResult& result, std::vector<int>& partOfCell,
+    std::vector<std::string>& partReport);
   /// Unique global ids for the new points, over all ranks.
   void NumberNewPoints(paraadapt::TetMesh& mesh);
 
