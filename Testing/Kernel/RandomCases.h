@@ -18,6 +18,8 @@
 #include "Remesher.h"
 #include "TetMesh.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -27,6 +29,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace paraadapt_test
 {
@@ -38,6 +41,18 @@ inline int EnvCount(const char* name, int fallback)
 {
   const char* value = std::getenv(name);
   return value ? std::atoi(value) : fallback;
+}
+
+/// The seeds of a random test: `cases` of them from 0 unless the variables
+/// above say otherwise.
+inline std::vector<unsigned> RandomSeeds(int cases)
+{
+  const int first = EnvCount("PARAADAPT_RANDOM_FIRST", 0);
+  const int count = EnvCount("PARAADAPT_RANDOM_CASES", cases);
+  std::vector<unsigned> seeds;
+  for (int k = first; k < first + count; ++k)
+    seeds.push_back(static_cast<unsigned>(k));
+  return seeds;
 }
 
 /// The triangles (all, or those of ConstrainedFaceRef) as sorted coordinate
@@ -58,18 +73,44 @@ inline std::set<std::array<double, 9>> Triangles(const TetMesh& mesh, bool const
   return out;
 }
 
-/// The volume of the live tets of each tet reference.
-inline std::map<int, double> RegionVolumes(const TetMesh& mesh)
+/// The volume of the live tets of each value of `key` (one per tet slot).
+inline std::map<int, double> VolumesBy(const TetMesh& mesh, const std::vector<int>& key)
 {
   std::map<int, double> volume;
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
     if (mesh.IsTetAlive(t))
     {
       const Index* v = mesh.Tet(t);
-      volume[mesh.tetRefs[t]] += TetVolume(
+      volume[key[t]] += TetVolume(
         mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]), mesh.PointPtr(v[3]));
     }
   return volume;
+}
+
+/// The volume of the live tets of each tet reference.
+inline std::map<int, double> RegionVolumes(const TetMesh& mesh)
+{
+  return VolumesBy(mesh, mesh.tetRefs);
+}
+
+/// Whether `after` has the keys of `before`, each volume within
+/// `relative` |volume| of it (and `absolute`).
+inline ::testing::AssertionResult SameVolumes(const std::map<int, double>& before,
+  const std::map<int, double>& after, double relative, double absolute = 0.0)
+{
+  if (after.size() != before.size())
+    return ::testing::AssertionFailure()
+      << after.size() << " volumes after for " << before.size() << " before";
+  for (const auto& [key, volume] : before)
+  {
+    const auto found = after.find(key);
+    if (found == after.end())
+      return ::testing::AssertionFailure() << "no volume after for " << key;
+    if (!(std::fabs(found->second - volume) <= relative * std::fabs(volume) + absolute))
+      return ::testing::AssertionFailure()
+        << "the volume of " << key << " went from " << volume << " to " << found->second;
+  }
+  return ::testing::AssertionSuccess();
 }
 
 constexpr double Pi = 3.14159265358979323846;

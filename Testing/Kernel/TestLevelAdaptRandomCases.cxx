@@ -19,13 +19,11 @@ using namespace paraadapt_test;
 
 TEST(LevelAdaptRandomCases, ThePiecesOfEveryCaseFormOneValidMeshWithItsVolumes)
 {
-  const int first = EnvCount("PARAADAPT_RANDOM_FIRST", 0);
-  const int cases = EnvCount("PARAADAPT_RANDOM_CASES", 6);
   int multiLevel = 0;
-  for (int k = first; k < first + cases; ++k)
+  for (const unsigned k : RandomSeeds(6))
   {
-    RandomCase c = MakeRandomCase(static_cast<unsigned>(k), false);
-    std::mt19937 rng(1000003u * static_cast<unsigned>(k) + 7u);
+    RandomCase c = MakeRandomCase(k, false);
+    std::mt19937 rng(1000003u * k + 7u);
     LevelAdaptOptions options;
     options.remesh = c.options;
     options.parts = std::uniform_int_distribution<int>(2, 6)(rng);
@@ -48,10 +46,7 @@ TEST(LevelAdaptRandomCases, ThePiecesOfEveryCaseFormOneValidMeshWithItsVolumes)
     EXPECT_EQ(all.NumberOfTets(), result.finishedTets);
     const ConformityReport report = EvaluateConformity(all, nullptr, nullptr);
     ASSERT_TRUE(report.IsValid()) << report.Format();
-    const std::map<int, double> after = RegionVolumes(all);
-    ASSERT_EQ(after.size(), volumes.size());
-    for (const auto& [ref, volume] : volumes)
-      EXPECT_NEAR(after.at(ref), volume, 1e-9 * volume) << "region " << ref;
+    EXPECT_TRUE(SameVolumes(volumes, RegionVolumes(all), 1e-9)) << "regions";
   }
   EXPECT_GT(multiLevel, 0); // the loop did run its levels
 }

@@ -38,12 +38,10 @@ double Imbalance(const std::vector<double>& work)
 
 TEST(PartitionRandomCases, EveryResultIsValidAndBalancedWhereTheCaseAllows)
 {
-  const int first = EnvCount("PARAADAPT_RANDOM_FIRST", 0);
-  const int cases = EnvCount("PARAADAPT_RANDOM_CASES", 24);
   int checkedBalance = 0;
-  for (int k = first; k < first + cases; ++k)
+  for (const unsigned k : RandomSeeds(24))
   {
-    std::mt19937 rng(7919u * static_cast<unsigned>(k) + 1u);
+    std::mt19937 rng(7919u * k + 1u);
     const int n = std::uniform_int_distribution<int>(4, 14)(rng);
     TetMesh mesh = MakeCubeMesh(n);
     std::ostringstream what;

@@ -54,20 +54,6 @@ std::set<Face> FacesBetweenParts(const TetMesh& mesh, const std::vector<int>& pa
   return out;
 }
 
-/// The volume of each part.
-std::map<int, double> PartVolumes(const TetMesh& mesh, const std::vector<int>& part)
-{
-  std::map<int, double> out;
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    if (mesh.IsTetAlive(t))
-    {
-      const Index* v = mesh.Tet(t);
-      out[part[t]] += TetVolume(
-        mesh.PointPtr(v[0]), mesh.PointPtr(v[1]), mesh.PointPtr(v[2]), mesh.PointPtr(v[3]));
-    }
-  return out;
-}
-
 /// A cube of n^3 cells at size h, cut into four parts by the quadrants of x
 /// and y, numbered 3, 5, 9, 11 (not densely, as a user's array may be); its
 /// point ids are 100 + the point's index.
@@ -94,7 +80,7 @@ TEST(RemeshParts, TheFacesBetweenPartsAndEachPartsVolumeAreKept)
   std::vector<int> part;
   TetMesh mesh = QuadrantCube(4, 0.12, part);
   const std::set<Face> cuts = FacesBetweenParts(mesh, part);
-  const std::map<int, double> volumes = PartVolumes(mesh, part);
+  const std::map<int, double> volumes = VolumesBy(mesh, part);
   const TetMesh input = mesh;
   const PartsRemeshResult result = RemeshParts(mesh, part);
   ASSERT_TRUE(result.ok) << result.error;
@@ -111,10 +97,7 @@ TEST(RemeshParts, TheFacesBetweenPartsAndEachPartsVolumeAreKept)
   EXPECT_GT(double(report.lengthUnit) / double(report.edges), 0.8);
   // The faces between parts are those of the input, and nothing else is.
   EXPECT_EQ(FacesBetweenParts(mesh, result.partOfTet), cuts);
-  const std::map<int, double> after = PartVolumes(mesh, result.partOfTet);
-  ASSERT_EQ(after.size(), volumes.size());
-  for (const auto& [p, volume] : volumes)
-    EXPECT_NEAR(after.at(p), volume, 1e-12) << "part " << p;
+  EXPECT_TRUE(SameVolumes(volumes, VolumesBy(mesh, result.partOfTet), 0.0, 1e-12)) << "parts";
   // Only the boundary has triangles: the cuts' are gone.
   for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
     EXPECT_GE(mesh.triRefs[s], 0) << "triangle " << s;
@@ -251,12 +234,10 @@ TEST(RemeshParts, AStopFromProgressStopsEveryPart)
 
 TEST(RemeshPartsRandomCases, EveryCaseEndsValidWithItsCutsVolumesAndConstraintsKept)
 {
-  const int first = EnvCount("PARAADAPT_RANDOM_FIRST", 0);
-  const int cases = EnvCount("PARAADAPT_RANDOM_CASES", 12);
-  for (int k = first; k < first + cases; ++k)
+  for (const unsigned k : RandomSeeds(12))
   {
-    RandomCase c = MakeRandomCase(static_cast<unsigned>(k));
-    std::mt19937 rng(7919u * static_cast<unsigned>(k) + 11u);
+    RandomCase c = MakeRandomCase(k);
+    std::mt19937 rng(7919u * k + 11u);
     TetMesh& mesh = c.mesh;
     mesh.BuildAdjacency();
     // The parts: Hilbert blocks (cut only, so perhaps disconnected), or tets
@@ -281,7 +262,7 @@ TEST(RemeshPartsRandomCases, EveryCaseEndsValidWithItsCutsVolumesAndConstraintsK
     SCOPED_TRACE(c.what + "; " + std::to_string(parts) + (dealt ? " dealt" : " Hilbert") +
       " parts, " + std::to_string(threads) + " threads");
     const std::set<Face> cuts = FacesBetweenParts(mesh, part);
-    const std::map<int, double> volumes = PartVolumes(mesh, part);
+    const std::map<int, double> volumes = VolumesBy(mesh, part);
     const std::map<int, double> regions = RegionVolumes(mesh);
     const auto constrained = Triangles(mesh, true);
     const auto surface = Triangles(mesh, false);
@@ -290,14 +271,8 @@ TEST(RemeshPartsRandomCases, EveryCaseEndsValidWithItsCutsVolumesAndConstraintsK
     const ConformityReport report = EvaluateConformity(mesh, nullptr, nullptr);
     ASSERT_TRUE(report.IsValid()) << report.Format();
     EXPECT_EQ(FacesBetweenParts(mesh, result.partOfTet), cuts);
-    const std::map<int, double> after = PartVolumes(mesh, result.partOfTet);
-    ASSERT_EQ(after.size(), volumes.size());
-    for (const auto& [p, volume] : volumes)
-      EXPECT_NEAR(after.at(p), volume, 1e-9 * std::abs(volume)) << "part " << p;
-    const std::map<int, double> regionsAfter = RegionVolumes(mesh);
-    ASSERT_EQ(regionsAfter.size(), regions.size());
-    for (const auto& [ref, volume] : regions)
-      EXPECT_NEAR(regionsAfter.at(ref), volume, 1e-9 * volume) << "region " << ref;
+    EXPECT_TRUE(SameVolumes(volumes, VolumesBy(mesh, result.partOfTet), 1e-9)) << "parts";
+    EXPECT_TRUE(SameVolumes(regions, RegionVolumes(mesh), 1e-9)) << "regions";
     EXPECT_EQ(Triangles(mesh, true), constrained);
     if (c.options.freezeSurface)
       EXPECT_EQ(Triangles(mesh, false), surface);

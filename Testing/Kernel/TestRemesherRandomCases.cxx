@@ -19,12 +19,11 @@ using namespace paraadapt_test;
 
 TEST(RemesherRandomCases, EveryCaseEndsValidWithItsVolumesAndConstraintsKept)
 {
-  const int first = EnvCount("PARAADAPT_RANDOM_FIRST", 0);
-  const int cases = EnvCount("PARAADAPT_RANDOM_CASES", 16);
+  const std::vector<unsigned> seeds = RandomSeeds(16);
   Index grown = 0;
-  for (int k = first; k < first + cases; ++k)
+  for (const unsigned k : seeds)
   {
-    RandomCase c = MakeRandomCase(static_cast<unsigned>(k));
+    RandomCase c = MakeRandomCase(k);
     SCOPED_TRACE(c.what);
     TetMesh& mesh = c.mesh;
     const Index tetsIn = mesh.NumberOfTets();
@@ -40,15 +39,12 @@ TEST(RemesherRandomCases, EveryCaseEndsValidWithItsVolumesAndConstraintsKept)
         c.what.c_str(), static_cast<long long>(mesh.NumberOfTets()),
         100.0 * double(report.lengthUnit) / double(std::max<std::int64_t>(report.edges, 1)),
         report.lengthMin, report.lengthMax, report.qualityMin);
-    const std::map<int, double> after = RegionVolumes(mesh);
-    ASSERT_EQ(after.size(), volumes.size());
-    for (const auto& [ref, volume] : volumes)
-      EXPECT_NEAR(after.at(ref), volume, 1e-9 * volume) << "region " << ref;
+    EXPECT_TRUE(SameVolumes(volumes, RegionVolumes(mesh), 1e-9)) << "regions";
     EXPECT_EQ(Triangles(mesh, true), constrained);
     if (c.options.freezeSurface)
       EXPECT_EQ(Triangles(mesh, false), surface);
     grown += mesh.NumberOfTets() > tetsIn;
   }
   // The cases do adapt: most refine (the sizes are below the input's).
-  EXPECT_GT(grown, cases / 2);
+  EXPECT_GT(grown, Index(seeds.size() / 2));
 }
