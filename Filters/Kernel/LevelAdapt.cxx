@@ -58,9 +58,10 @@ SymTensor MidMetric(const SymTensor& a, const SymTensor& b)
 }
 } // namespace
 
-std::vector<TetMesh> ExtractParts(const TetMesh& mesh, const std::vector<int>& part, int parts)
+std::vector<TetMesh> ExtractParts(
+  const TetMesh& mesh, const std::vector<int>& part, int parts, int cutRef)
 {
-  std::vector<TetMesh> out = ExtractTetParts(mesh, part, parts, CutFaceRef);
+  std::vector<TetMesh> out = ExtractTetParts(mesh, part, parts, cutRef);
   for (TetMesh& piece : out)
     DropMirroredTriangles(piece);
   return out;

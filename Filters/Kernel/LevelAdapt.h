@@ -5,6 +5,7 @@
 #ifndef paraadapt_LevelAdapt_h
 #define paraadapt_LevelAdapt_h
 
+#include "Interface.h"
 #include "Partition.h"
 #include "Remesher.h"
 #include "TetMesh.h"
@@ -76,12 +77,13 @@ struct PartOutcome
 
 /**
  * Every part of `mesh` as a closed mesh (ExtractTets): faces between two
- * parts carry a CutFaceRef triangle on both sides, point global ids are kept
+ * parts carry a `cutRef` triangle on both sides, point global ids are kept
  * (a mesh without ids gets its local ids). A surface triangle lying on a cut
  * goes to one side only (see DropMirroredTriangles). Needs adjacency.
  * One pass over the mesh, then each part's own size (ExtractTetParts).
  */
-std::vector<TetMesh> ExtractParts(const TetMesh& mesh, const std::vector<int>& part, int parts);
+std::vector<TetMesh> ExtractParts(
+  const TetMesh& mesh, const std::vector<int>& part, int parts, int cutRef = CutFaceRef);
 
 /// Removes the non-negative triangles that lie on a face carrying a negative
 /// (constrained) triangle of the opposite orientation: such a surface triangle

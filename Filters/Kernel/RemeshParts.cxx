@@ -63,11 +63,9 @@ PartsRemeshResult RemeshParts(
   std::vector<GlobalId> localIds(static_cast<std::size_t>(inputPoints));
   std::iota(localIds.begin(), localIds.end(), GlobalId(0));
   mesh.pointGlobalIds.swap(localIds);
-  std::vector<TetMesh> pieces = ExtractTetParts(mesh, dense, parts, PartFaceRef);
+  std::vector<TetMesh> pieces = ExtractParts(mesh, dense, parts, PartFaceRef);
   mesh.pointGlobalIds.swap(localIds);
   localIds = std::vector<GlobalId>();
-  for (TetMesh& piece : pieces)
-    DropMirroredTriangles(piece);
 
   threads = std::max(1, std::min(threads, parts));
   result.parts.resize(static_cast<std::size_t>(parts));
