@@ -275,7 +275,7 @@ bool AdaptPart(TetMesh& part, const LevelAdaptOptions& options, int level, int p
     DropMirroredTriangles(outcome.interface);
     DropMirroredTriangles(outcome.finished);
   }
-  part.Clear();
+  part = TetMesh(); // its memory goes now, not when the level ends
   outcome.seconds = Now() - start;
   return true;
 }

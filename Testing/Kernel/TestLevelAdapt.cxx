@@ -354,6 +354,44 @@ TEST(LevelAdapt, OnePartIsTheSerialRemesher)
   EXPECT_EQ(run.result.finishedTets, serial.NumberOfTets());
 }
 
+TEST(LevelAdapt, EachPartLeavesMemoryBeforeTheNextIsRemeshed)
+{
+  // More parts than threads keep memory at one part per thread only if a
+  // remeshed part's arrays go as soon as it is written, not when the level
+  // ends (TetMesh::Clear keeps their capacity).
+  TetMesh mesh = MakeCubeMesh(6);
+  SetUniformMetric(mesh, 0.1);
+  std::vector<TetMesh> pieces;
+  std::string error;
+  ASSERT_TRUE(CutLevel(mesh, 1, 3, WorkMode::Anisotropic, PartitionMethod::BFSRestart, pieces,
+    nullptr, error)) << error;
+  ASSERT_EQ(pieces.size(), 3u);
+  LevelAdaptOptions options;
+  options.threads = 1;
+  std::vector<int> written;
+  const auto holds = [](const TetMesh& m)
+  {
+    return m.coords.capacity() + m.metric.capacity() + m.pointGlobalIds.capacity() +
+      m.tetVertices.capacity() + m.tetNeighbors.capacity() + m.tetRefs.capacity() +
+      m.triVertices.capacity() + m.triRefs.capacity();
+  };
+  const LevelRun run = RunLevel(pieces, { 0, 1, 2 }, options, 1,
+    [&](TetMesh& finished, int, int part)
+    {
+      EXPECT_GT(finished.NumberOfTets(), 0);
+      for (int j = 0; j <= part; ++j)
+        EXPECT_EQ(holds(pieces[j]), 0u) << "part " << j << " still holds its arrays when part "
+                                        << part << " is written";
+      for (int j = part + 1; j < 3; ++j)
+        EXPECT_GT(pieces[j].NumberOfTets(), 0) << "part " << j << " was remeshed too early";
+      written.push_back(part);
+      return true;
+    });
+  ASSERT_TRUE(run.ok) << run.error;
+  EXPECT_EQ(written, (std::vector<int>{ 0, 1, 2 }));
+  EXPECT_GT(run.interface.NumberOfTets(), 0);
+}
+
 TEST(LevelAdapt, AFailingSinkStopsTheLoopWithAnError)
 {
   TetMesh mesh = MakeCubeMesh(3);
