@@ -51,11 +51,15 @@
       </IntVectorProperty>
       <IntVectorProperty name="ThreadsPerRank" command="SetThreadsPerRank" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="1024"/>
-        <Documentation>Parts remeshed at once on each rank, in threads (level 1 has ranks x threads parts). Each rank needs as many cores: Open MPI binds a rank to one core by default for one or two ranks (start mpiexec with --bind-to none); the filter warns when its CPU affinity has fewer cores.</Documentation>
+        <Documentation>Parts remeshed at once on each rank, in threads (level 1 has ranks x threads parts, or a multiple with MaximumTetsPerPart). Each rank needs as many cores: Open MPI binds a rank to one core by default for one or two ranks (start mpiexec with --bind-to none); the filter warns when its CPU affinity has fewer cores.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MinimumTetsPerPart" command="SetMinimumTetsPerPart" number_of_elements="1" default_values="100000">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Fewest output tets (estimated from the metric) per part from level 2 on: the parts shrink in number with the work.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumTetsPerPart" command="SetMaximumTetsPerPart" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Most output tets (estimated from the metric) per part at level 1; 0 for no bound (one part per core). With a bound, level 1 has a multiple of ranks x threads parts, remeshed one after another on each core, each written and released before the next: a rank's memory then follows the bound, not the size of the output.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumNumberOfLevels" command="SetMaximumNumberOfLevels" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="127"/>

@@ -77,6 +77,9 @@ def main():
     p.add_argument("--threads", type=int, default=1, help="parts remeshed at once per rank, in threads")
     p.add_argument("--min-tets-per-part", type=float, default=100000,
                    help="fewest output tets per part from level 2 on (the paper: 100000)")
+    p.add_argument("--max-tets-per-part", type=float, default=0,
+                   help="most output tets per part at level 1, for a memory bound: each core then "
+                        "remeshes several parts one after another (0: one part per core)")
     p.add_argument("--no-cavity-correction", action="store_true",
                    help="interfaces of the vertex balls only, without the cavities of section 3.4")
     p.add_argument("--interface-layers", type=int, default=2, choices=range(1, 5),
@@ -157,7 +160,8 @@ def main():
 
     adapt = ParallelAdapt(Input=mesh, Metric=["POINTS", "metric"], FileName=args.output,
                           Overwrite=int(args.overwrite), ThreadsPerRank=args.threads,
-                          MinimumTetsPerPart=args.min_tets_per_part, MaximumNumberOfLevels=args.levels,
+                          MinimumTetsPerPart=args.min_tets_per_part,
+                          MaximumTetsPerPart=args.max_tets_per_part, MaximumNumberOfLevels=args.levels,
                           CavityCorrection=int(not args.no_cavity_correction),
                           InterfaceLayers=args.interface_layers, Hmin=args.hmin,
                           Hmax=args.hmax, Gradation=args.gradation, OutputMesh=0,

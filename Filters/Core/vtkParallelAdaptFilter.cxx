@@ -389,6 +389,7 @@ int vtkParallelAdaptFilter::RequestData(
     ranks > 1 ? "bad input on rank " + std::to_string(rank) + ": " : std::string("bad input: ");
   vtkDataArray* metric = this->GetInputArrayToProcess(0, inputVector);
   vtkSmartPointer<vtkUnstructuredGrid> source = input;
+  double estimatedTets = 0.0; // the output's, from the metric density (EstimatedTets)
   {
     TetMesh check;
     vtkParaAdaptMeshConverter::Options convert;
@@ -405,6 +406,8 @@ int vtkParallelAdaptFilter::RequestData(
       const std::string invalid = paraadapt::ValidateRemeshInput(check);
       if (!invalid.empty())
         error = badInput + invalid;
+      else
+        estimatedTets = paraadapt::EstimatedTets(check);
     }
   }
   if (AnyRank(!error.empty(), c))
@@ -422,6 +425,9 @@ int vtkParallelAdaptFilter::RequestData(
     long long all = tets;
     c->AllReduce(&tets, &all, 1, vtkCommunicator::SUM_OP);
     tets = all;
+    double estimate = estimatedTets;
+    c->AllReduce(&estimatedTets, &estimate, 1, vtkCommunicator::SUM_OP);
+    estimatedTets = estimate;
   }
   if (tets == 0)
   {
@@ -456,14 +462,14 @@ int vtkParallelAdaptFilter::RequestData(
   if (c)
     source = Exchange::WithGlobalIds(input, false, c);
 
-  // ---- level 1: work, Hilbert partition into ranks x threads parts,
-  // redistributed ----
+  // ---- level 1: work, Hilbert partition into ranks x threads parts (or a
+  // multiple, for MaximumTetsPerPart), redistributed ----
   const int threads = this->ThreadsPerRank;
   // One level only: it is the last, remeshed as one part (gathered on rank 0).
   // Never more parts than tets (a coarse input on many cores).
   const int firstParts = this->MaximumNumberOfLevels == 1
     ? 1
-    : static_cast<int>(std::max<long long>(1, std::min<long long>(ranks * threads, tets)));
+    : paraadapt::FirstLevelParts(estimatedTets, ranks * threads, this->MaximumTetsPerPart, tets);
   // The metric's name, the same on every rank: an empty piece has no arrays.
   std::string metricName = metric && metric->GetName()
     ? metric->GetName()
@@ -581,6 +587,7 @@ int vtkParallelAdaptFilter::RequestData(
   };
 
   std::vector<paraadapt::LevelStats> levels;
+  double nextEstimate = 0.0; // the next level's estimated tets (rank 0)
   long long totalFinished = 0;
   int parts = firstParts;
   bool failed = false;
@@ -617,6 +624,7 @@ int vtkParallelAdaptFilter::RequestData(
     paraadapt::LevelStats stats;
     stats.level = level;
     stats.parts = parts;
+    stats.estimatedTets = level == 1 ? estimatedTets : nextEstimate;
     long long domain = 0;
     for (const TetMesh& m : myParts)
       domain += m.NumberOfTets();
@@ -664,6 +672,7 @@ int vtkParallelAdaptFilter::RequestData(
     if (rank == 0)
     {
       stats.interfaceTets = next.NumberOfTets();
+      nextEstimate = next.NumberOfTets() > 0 ? paraadapt::EstimatedTets(next) : 0.0;
       nextParts = paraadapt::NextLevelParts(
         next, stats.finishedTets + stats.interfaceTets, level, parts, options);
       stats.seconds = Now() - levelStart;
@@ -850,7 +859,7 @@ int vtkParallelAdaptFilter::RequestData(
   {
     const char* names[] = { "level", "percent_done", "parts", "cores", "domain_tets",
       "interface_tets", "finished_tets", "inserted_tets", "seconds", "elements_per_second",
-      "elements_per_second_per_core", "slowest_part_seconds" };
+      "elements_per_second_per_core", "slowest_part_seconds", "estimated_tets" };
     std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
     for (const char* name : names)
     {
@@ -865,7 +874,7 @@ int vtkParallelAdaptFilter::RequestData(
         100.0 * s.totalFinished / std::max<long long>(totalFinished, 1), double(s.parts),
         double(s.cores), double(s.domainTets), double(s.interfaceTets), double(s.finishedTets),
         double(s.totalFinished), s.seconds, rate, rate / std::max(s.cores, 1),
-        s.slowestPartSeconds };
+        s.slowestPartSeconds, s.estimatedTets };
       for (std::size_t k = 0; k < columns.size(); ++k)
         columns[k]->InsertNextValue(row[k]);
     }
@@ -888,6 +897,7 @@ void vtkParallelAdaptFilter::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Overwrite: " << this->Overwrite << "\n"
      << indent << "ThreadsPerRank: " << this->ThreadsPerRank << "\n"
      << indent << "MinimumTetsPerPart: " << this->MinimumTetsPerPart << "\n"
+     << indent << "MaximumTetsPerPart: " << this->MaximumTetsPerPart << "\n"
      << indent << "MaximumNumberOfLevels: " << this->MaximumNumberOfLevels << "\n"
      << indent << "CavityCorrection: " << this->CavityCorrection << "\n"
      << indent << "InterfaceLayers: " << this->InterfaceLayers << "\n"

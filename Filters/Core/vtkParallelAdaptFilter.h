@@ -4,7 +4,8 @@
  * a .pvtu.
  *
  * Level 1: the input (distributed over the ranks) is partitioned by Hilbert
- * order into ranks x ThreadsPerRank parts of equal metric work and
+ * order into ranks x ThreadsPerRank parts (or a multiple of it, so that no
+ * part makes more than MaximumTetsPerPart tets) of equal metric work and
  * redistributed (MeshWork + MeshPartition), every rank remeshes its parts in
  * threads with the faces between parts (and between ranks) frozen, writes
  * the tets no cut touches as `.vtu` pieces at once (their memory is
@@ -74,6 +75,16 @@ public:
   /// Default 100000, the paper's figure.
   vtkSetClampMacro(MinimumTetsPerPart, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinimumTetsPerPart, double);
+  ///@}
+
+  ///@{
+  /// Most output tets (estimated from the metric) per part at level 1: with
+  /// a bound, level 1 has a multiple of ranks x ThreadsPerRank parts, and each
+  /// core remeshes its parts one after another, each leaving memory once
+  /// written, so a rank's memory follows the bound, not the output
+  /// (paraadapt::FirstLevelParts). Default 0: no bound, one part per core.
+  vtkSetClampMacro(MaximumTetsPerPart, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumTetsPerPart, double);
   ///@}
 
   ///@{
@@ -159,6 +170,7 @@ private:
   bool Overwrite = false;
   int ThreadsPerRank = 1;
   double MinimumTetsPerPart = 100000.0;
+  double MaximumTetsPerPart = 0.0;
   int MaximumNumberOfLevels = 8;
   bool CavityCorrection = true;
   int InterfaceLayers = 2;

@@ -227,7 +227,8 @@ void CanonicalOrder(TetMesh& mesh)
 
 GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part)
 {
-  if (level < 1 || level >= 128 || part < 0 || part >= (1 << 16))
+  static_assert(MaxPartsPerLevel == (1 << 16), "a part's block of ids is 16 bits of it");
+  if (level < 1 || level >= 128 || part < 0 || part >= MaxPartsPerLevel)
     throw std::invalid_argument("NewPointIdBase: level in [1, 127], part in [0, 65535]");
   const std::uint64_t block =
     (static_cast<std::uint64_t>(level - 1) << 16) | static_cast<std::uint64_t>(part);
@@ -428,6 +429,19 @@ int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous)
       parts = std::max(1, static_cast<int>(fit));
   }
   return parts;
+}
+
+int FirstLevelParts(double estimatedTets, int cores, double maxTetsPerPart, long long tets)
+{
+  cores = std::max(1, cores);
+  long long parts = cores;
+  if (maxTetsPerPart > 0.0 && estimatedTets > cores * maxTetsPerPart)
+  {
+    const double perCore = std::ceil(estimatedTets / (cores * maxTetsPerPart));
+    parts = cores * static_cast<long long>(std::min(perCore, double(MaxPartsPerLevel)));
+  }
+  parts = std::min<long long>(parts, MaxPartsPerLevel);
+  return static_cast<int>(std::max<long long>(1, std::min(parts, tets)));
 }
 
 void ParallelForEach(int count, int threads, const std::function<void(int)>& task)

@@ -119,6 +119,9 @@ void CanonicalOrder(TetMesh& mesh);
 /// Levels < 128, parts < 2^16, fewer than 2^32 new points per part.
 GlobalId NewPointIdBase(GlobalId firstNewId, int level, int part);
 
+/// Parts of one level, at most (NewPointIdBase gives each its block of ids).
+constexpr int MaxPartsPerLevel = 1 << 16;
+
 /**
  * Remeshes `part` in CanonicalOrder (its negative-ref triangles frozen),
  * numbers its new points from NewPointIdBase(level, partIndex), and splits it
@@ -146,6 +149,17 @@ TetMesh MergeByGlobalId(std::vector<TetMesh>& pieces, int droppedRef = 0);
 /// The number of parts of a level's domain: at most `previous`, at least one,
 /// and no more than estimatedTets / minTetsPerPart.
 int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous);
+
+/**
+ * The parts of level 1 on `cores` cores (ranks x threads): one per core, or,
+ * with maxTetsPerPart > 0, a multiple of the cores large enough that no part
+ * is expected to make more than maxTetsPerPart tets (estimatedTets, from the
+ * metric, over the parts). The parts of a core are remeshed one after
+ * another and each leaves memory once written, so a core holds one part at a
+ * time: memory follows maxTetsPerPart, not the output. At most `tets` (the
+ * input's) and MaxPartsPerLevel, at least 1.
+ */
+int FirstLevelParts(double estimatedTets, int cores, double maxTetsPerPart, long long tets);
 
 /**
  * The parts of the level after `level`, whose domain is `interface`: 0 when it

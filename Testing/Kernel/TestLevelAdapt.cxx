@@ -392,6 +392,21 @@ TEST(LevelAdapt, EachPartLeavesMemoryBeforeTheNextIsRemeshed)
   EXPECT_GT(run.interface.NumberOfTets(), 0);
 }
 
+TEST(LevelAdapt, FirstLevelPartsBoundTheTetsPerPart)
+{
+  // One part per core unless a bound asks for more: a multiple of the cores.
+  EXPECT_EQ(FirstLevelParts(1e8, 2, 0.0, 1000000), 2);
+  EXPECT_EQ(FirstLevelParts(1e8, 2, 1e8, 1000000), 2);
+  EXPECT_EQ(FirstLevelParts(1e8, 2, 1e7, 1000000), 10);
+  EXPECT_EQ(FirstLevelParts(1.01e8, 2, 1e7, 1000000), 12);
+  EXPECT_EQ(FirstLevelParts(1e8, 3, 1e7, 1000000), 12);
+  // Never more parts than input tets, nor than NewPointIdBase has blocks.
+  EXPECT_EQ(FirstLevelParts(1e8, 2, 1e7, 7), 7);
+  EXPECT_EQ(FirstLevelParts(1e12, 4, 1.0, 1LL << 40), MaxPartsPerLevel);
+  EXPECT_EQ(FirstLevelParts(1e8, 4, 1e7, 2), 2);
+  EXPECT_EQ(FirstLevelParts(0.0, 0, 1e7, 0), 1);
+}
+
 TEST(LevelAdapt, AFailingSinkStopsTheLoopWithAnError)
 {
   TetMesh mesh = MakeCubeMesh(3);

@@ -11,6 +11,8 @@ to a .pvtu, then checked from the files alone.
   Clean to Grid): valid, and the unit-edge share at least <min unit %>;
 - the per-level table: sizes add up, the last interface is empty;
 - with 2 ranks, the input held by rank 0 alone gives the same levels;
+- MaximumTetsPerPart at 1/2.5 of a core's share of the estimate: level 1 in
+  three parts per core, more level-1 pieces than cores, a valid conforming union;
 - the digest of the per-level figures, written by the first run and compared
   by the second (1 rank x 2 threads against 2 ranks x 1 thread: the same);
 - SingleFile: the one .vtu holds the tets of the pieces, each point once,
@@ -19,6 +21,7 @@ to a .pvtu, then checked from the files alone.
   it whole even with Overwrite, and an unwritable output is an error that
   writes nothing.
 """
+import builtins
 import json
 import os
 import shutil
@@ -194,6 +197,43 @@ if ranks > 1:
     if finished != col["finished_tets"]:
         failures.append("with the input on one rank the levels differ: %s against %s"
                         % (finished, col["finished_tets"]))
+
+# ---- MaximumTetsPerPart: level 1 in three parts per core, remeshed one after another ----
+cores = ranks * threads
+estimate = col["estimated_tets"][0] if rows else 0.0
+if rank == 0 and rows and not 0.5 < col["inserted_tets"][-1] / builtins.max(estimate, 1.0) < 2.0:
+    failures.append("level 1's estimate, %.0f tets, is far from the %d made" % (estimate, col["inserted_tets"][-1]))
+bounded_pvtu = os.path.join(out_dir, "bounded.pvtu")
+bounded = ParallelAdapt(Input=metric, Metric=["POINTS", "metric"], FileName=bounded_pvtu, Overwrite=1,
+                        ThreadsPerRank=threads, MinimumTetsPerPart=2000,
+                        MaximumTetsPerPart=estimate / (2.5 * cores))
+bounded.UpdatePipeline()
+table = servermanager.Fetch(bounded, 0, None, 1)
+bounded_parts = table.GetColumnByName("parts").GetValue(0) if table.GetNumberOfRows() else 0
+if rank == 0:
+    level1 = [f for f in os.listdir(os.path.join(out_dir, "bounded")) if f.startswith("bounded_1_")]
+    print("MaximumTetsPerPart %.0f: level 1 in %d parts, %d level-1 pieces"
+          % (estimate / (2.5 * cores), bounded_parts, len(level1)))
+    if bounded_parts != 3 * cores:
+        failures.append("with MaximumTetsPerPart level 1 has %d parts, not 3 x %d" % (bounded_parts, cores))
+    # A part may be all interface in this small case (no piece of its own).
+    if not cores < len(level1) <= 3 * cores:
+        failures.append("with MaximumTetsPerPart %d level-1 pieces were written, for %d parts on %d cores"
+                        % (len(level1), 3 * cores, cores))
+bounded_conformity = MetricConformity(
+    Input=AnalyticMetric(Input=CleantoGrid(Input=OpenDataFile(bounded_pvtu)), MetricName=metric_name,
+                         Complexity=complexity), Metric=["POINTS", "metric"])
+bounded_conformity.PrintReport = 0
+bounded_report, bounded_valid = pa.conformity_report(bounded_conformity)
+fd = pa.conformity_table(bounded_conformity).GetFieldData()
+bounded_share = 100.0 * fd.GetArray("edges_unit").GetValue(0) / fd.GetArray("edges").GetValue(0)
+if rank == 0:
+    print("MaximumTetsPerPart: unit edges %.2f %%" % bounded_share)
+if not bounded_valid:
+    failures.append("with MaximumTetsPerPart the .pvtu is not a valid conforming mesh")
+if bounded_share < min_unit:
+    failures.append("with MaximumTetsPerPart %.2f %% unit edges, expected at least %.2f %%"
+                    % (bounded_share, min_unit))
 
 # ---- the paper's thin interface (InterfaceLayers 1): the same level-1 cut hands fewer tets on ----
 if ranks == 1:
