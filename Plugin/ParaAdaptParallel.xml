@@ -59,7 +59,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumTetsPerPart" command="SetMaximumTetsPerPart" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Most output tets (estimated from the metric) per part at level 1; 0 for no bound (one part per core). With a bound, level 1 has a multiple of ranks x threads parts, remeshed one after another on each core, each written and released before the next: a rank's memory then follows the bound, not the size of the output.</Documentation>
+        <Documentation>Most output tets per part at level 1, on average (estimated from the metric); 0 for no bound (one part per core). With a bound, level 1 has a multiple of ranks x threads parts, remeshed one after another on each core, each written and released before the next: the part a rank holds then follows the bound, not the size of the output (its interfaces, and the interface gathered on rank 0, still grow with it). Later levels go back to one part per core as soon as the bound allows.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumNumberOfLevels" command="SetMaximumNumberOfLevels" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="127"/>

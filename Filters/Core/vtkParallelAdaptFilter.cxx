@@ -467,9 +467,18 @@ int vtkParallelAdaptFilter::RequestData(
   const int threads = this->ThreadsPerRank;
   // One level only: it is the last, remeshed as one part (gathered on rank 0).
   // Never more parts than tets (a coarse input on many cores).
-  const int firstParts = this->MaximumNumberOfLevels == 1
+  // Decided on rank 0 and broadcast: the estimate is a floating-point sum,
+  // and every rank must cut the same number of parts.
+  int firstParts = this->MaximumNumberOfLevels == 1
     ? 1
     : paraadapt::FirstLevelParts(estimatedTets, ranks * threads, this->MaximumTetsPerPart, tets);
+  if (c)
+    c->Broadcast(&firstParts, 1, 0);
+  if (rank == 0 && this->MaximumTetsPerPart > 0.0 &&
+    firstParts * this->MaximumTetsPerPart < estimatedTets)
+    vtkWarningMacro("MaximumTetsPerPart " << this->MaximumTetsPerPart << " is not met: "
+      << estimatedTets << " tets are expected in " << firstParts << " parts at level 1"
+      << (this->MaximumNumberOfLevels == 1 ? " (one level: one part)" : " (the input has too few tets or the parts are at their limit)"));
   // The metric's name, the same on every rank: an empty piece has no arrays.
   std::string metricName = metric && metric->GetName()
     ? metric->GetName()
@@ -673,8 +682,13 @@ int vtkParallelAdaptFilter::RequestData(
     {
       stats.interfaceTets = next.NumberOfTets();
       nextEstimate = next.NumberOfTets() > 0 ? paraadapt::EstimatedTets(next) : 0.0;
+      // Back to one part per core once the interface allows it under the bound
+      // (the level-1 multiple would cut a small interface into many parts).
+      const int cap = std::min(parts,
+        paraadapt::FirstLevelParts(
+          nextEstimate, ranks * threads, this->MaximumTetsPerPart, next.NumberOfTets()));
       nextParts = paraadapt::NextLevelParts(
-        next, stats.finishedTets + stats.interfaceTets, level, parts, options);
+        next, stats.finishedTets + stats.interfaceTets, level, cap, options);
       stats.seconds = Now() - levelStart;
       levels.push_back(stats);
       if (this->Verbosity > 0)

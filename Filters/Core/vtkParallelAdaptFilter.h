@@ -78,11 +78,12 @@ public:
   ///@}
 
   ///@{
-  /// Most output tets (estimated from the metric) per part at level 1: with
-  /// a bound, level 1 has a multiple of ranks x ThreadsPerRank parts, and each
-  /// core remeshes its parts one after another, each leaving memory once
-  /// written, so a rank's memory follows the bound, not the output
-  /// (paraadapt::FirstLevelParts). Default 0: no bound, one part per core.
+  /// Most output tets per part at level 1, on average (estimated from the
+  /// metric): with a bound, level 1 has a multiple of ranks x ThreadsPerRank
+  /// parts, and each core remeshes its parts one after another, each leaving
+  /// memory once written, so the part a rank holds follows the bound, not the
+  /// output (paraadapt::FirstLevelParts; later levels are capped the same
+  /// way). Default 0: no bound, one part per core.
   vtkSetClampMacro(MaximumTetsPerPart, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumTetsPerPart, double);
   ///@}

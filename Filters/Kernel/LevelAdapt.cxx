@@ -433,15 +433,16 @@ int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous)
 
 int FirstLevelParts(double estimatedTets, int cores, double maxTetsPerPart, long long tets)
 {
-  cores = std::max(1, cores);
-  long long parts = cores;
+  cores = std::max(1, std::min(cores, MaxPartsPerLevel));
+  long long perCore = 1;
   if (maxTetsPerPart > 0.0 && estimatedTets > cores * maxTetsPerPart)
-  {
-    const double perCore = std::ceil(estimatedTets / (cores * maxTetsPerPart));
-    parts = cores * static_cast<long long>(std::min(perCore, double(MaxPartsPerLevel)));
-  }
-  parts = std::min<long long>(parts, MaxPartsPerLevel);
-  return static_cast<int>(std::max<long long>(1, std::min(parts, tets)));
+    perCore = static_cast<long long>(std::min(
+      std::ceil(estimatedTets / (cores * maxTetsPerPart)), double(MaxPartsPerLevel / cores)));
+  long long parts = cores * std::max<long long>(1, perCore);
+  // Fewer tets than parts: the most whole rounds of the cores they allow.
+  if (parts > tets)
+    parts = tets >= cores ? tets / cores * cores : tets;
+  return static_cast<int>(std::max<long long>(1, parts));
 }
 
 void ParallelForEach(int count, int threads, const std::function<void(int)>& task)

@@ -152,12 +152,15 @@ int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous);
 
 /**
  * The parts of level 1 on `cores` cores (ranks x threads): one per core, or,
- * with maxTetsPerPart > 0, a multiple of the cores large enough that no part
- * is expected to make more than maxTetsPerPart tets (estimatedTets, from the
- * metric, over the parts). The parts of a core are remeshed one after
- * another and each leaves memory once written, so a core holds one part at a
- * time: memory follows maxTetsPerPart, not the output. At most `tets` (the
- * input's) and MaxPartsPerLevel, at least 1.
+ * with maxTetsPerPart > 0, the smallest multiple of the cores whose parts are
+ * expected to make at most maxTetsPerPart tets on average (estimatedTets,
+ * from the metric, over the parts; the parts are equal in work, not exactly
+ * in tets). The parts of a core are remeshed one after another and each
+ * leaves memory once written, so a core holds one part at a time. Still a
+ * multiple of the cores when clamped: to MaxPartsPerLevel, and to `tets`
+ * (the domain's; fewer tets than cores give `tets` parts); at least 1.
+ * ParallelAdapt also caps the parts of the later levels with it, so that
+ * they go back to one per core once their interface allows.
  */
 int FirstLevelParts(double estimatedTets, int cores, double maxTetsPerPart, long long tets);
 

@@ -400,10 +400,16 @@ TEST(LevelAdapt, FirstLevelPartsBoundTheTetsPerPart)
   EXPECT_EQ(FirstLevelParts(1e8, 2, 1e7, 1000000), 10);
   EXPECT_EQ(FirstLevelParts(1.01e8, 2, 1e7, 1000000), 12);
   EXPECT_EQ(FirstLevelParts(1e8, 3, 1e7, 1000000), 12);
-  // Never more parts than input tets, nor than NewPointIdBase has blocks.
-  EXPECT_EQ(FirstLevelParts(1e8, 2, 1e7, 7), 7);
+  EXPECT_EQ(FirstLevelParts(6e7, 3, 1e7, 1000000), 6); // exactly the bound
+  EXPECT_EQ(FirstLevelParts(6e7 + 1, 3, 1e7, 1000000), 9);
+  // Never more parts than tets, nor than NewPointIdBase has blocks, and
+  // still whole rounds of the cores when either clamps.
+  EXPECT_EQ(FirstLevelParts(1e8, 2, 1e7, 7), 6);
+  EXPECT_EQ(FirstLevelParts(1e8, 3, 1e7, 7), 6);
   EXPECT_EQ(FirstLevelParts(1e12, 4, 1.0, 1LL << 40), MaxPartsPerLevel);
-  EXPECT_EQ(FirstLevelParts(1e8, 4, 1e7, 2), 2);
+  EXPECT_EQ(FirstLevelParts(1e12, 3, 1.0, 1LL << 40), MaxPartsPerLevel / 3 * 3);
+  EXPECT_EQ(FirstLevelParts(1e8, 4, 1e7, 2), 2); // fewer tets than cores
+  EXPECT_EQ(FirstLevelParts(1e8, 4, 0.0, 2), 2);
   EXPECT_EQ(FirstLevelParts(0.0, 0, 1e7, 0), 1);
 }
 

@@ -12,7 +12,8 @@ to a .pvtu, then checked from the files alone.
 - the per-level table: sizes add up, the last interface is empty;
 - with 2 ranks, the input held by rank 0 alone gives the same levels;
 - MaximumTetsPerPart at 1/2.5 of a core's share of the estimate: level 1 in
-  three parts per core, more level-1 pieces than cores, a valid conforming union;
+  three parts per core, more level-1 pieces than cores and none above the
+  bound, a valid conforming union;
 - the digest of the per-level figures, written by the first run and compared
   by the second (1 rank x 2 threads against 2 ranks x 1 thread: the same);
 - SingleFile: the one .vtu holds the tets of the pieces, each point once,
@@ -211,9 +212,21 @@ bounded.UpdatePipeline()
 table = servermanager.Fetch(bounded, 0, None, 1)
 bounded_parts = table.GetColumnByName("parts").GetValue(0) if table.GetNumberOfRows() else 0
 if rank == 0:
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader as PieceReader
     level1 = [f for f in os.listdir(os.path.join(out_dir, "bounded")) if f.startswith("bounded_1_")]
-    print("MaximumTetsPerPart %.0f: level 1 in %d parts, %d level-1 pieces"
-          % (estimate / (2.5 * cores), bounded_parts, len(level1)))
+    sizes = []
+    for name in level1:
+        piece_reader = PieceReader()
+        piece_reader.SetFileName(os.path.join(out_dir, "bounded", name))
+        piece_reader.Update()
+        piece = piece_reader.GetOutput()
+        sizes.append(builtins.sum(1 for i in range(piece.GetNumberOfCells()) if piece.GetCellType(i) == 10))
+    bound = estimate / (2.5 * cores)
+    print("MaximumTetsPerPart %.0f: level 1 in %d parts, level-1 pieces of %s tets"
+          % (bound, bounded_parts, sorted(sizes)))
+    # A piece is the finished share of a part, which the bound is for.
+    if sizes and builtins.max(sizes) > bound:
+        failures.append("with MaximumTetsPerPart %.0f a level-1 piece has %d tets" % (bound, builtins.max(sizes)))
     if bounded_parts != 3 * cores:
         failures.append("with MaximumTetsPerPart level 1 has %d parts, not 3 x %d" % (bounded_parts, cores))
     # A part may be all interface in this small case (no piece of its own).
