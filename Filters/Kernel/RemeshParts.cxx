@@ -56,16 +56,15 @@ PartsRemeshResult RemeshParts(
   if (!mesh.HasAdjacency())
     mesh.BuildAdjacency();
 
-  // The pieces meet again by point ids: local ones, whatever ids (or none)
-  // the input has; the input's are put back after.
+  // The pieces meet again by point ids: local ones (what the extraction
+  // gives a mesh without ids), whatever ids the input has; the input's are
+  // put back after.
   const Index inputPoints = mesh.NumberOfPoints();
   const bool hasIds = mesh.pointGlobalIds.size() == static_cast<std::size_t>(inputPoints);
-  std::vector<GlobalId> localIds(static_cast<std::size_t>(inputPoints));
-  std::iota(localIds.begin(), localIds.end(), GlobalId(0));
-  mesh.pointGlobalIds.swap(localIds);
+  std::vector<GlobalId> inputIds;
+  mesh.pointGlobalIds.swap(inputIds);
   std::vector<TetMesh> pieces = ExtractParts(mesh, dense, parts, PartFaceRef);
-  mesh.pointGlobalIds.swap(localIds);
-  localIds = std::vector<GlobalId>();
+  mesh.pointGlobalIds.swap(inputIds);
 
   threads = std::max(1, std::min(threads, parts));
   result.parts.resize(static_cast<std::size_t>(parts));
