@@ -687,8 +687,8 @@ int vtkParallelAdaptFilter::RequestData(
       const int cap = std::min(parts,
         paraadapt::FirstLevelParts(
           nextEstimate, ranks * threads, this->MaximumTetsPerPart, next.NumberOfTets()));
-      nextParts = paraadapt::NextLevelParts(
-        next, stats.finishedTets + stats.interfaceTets, level, cap, options);
+      nextParts = paraadapt::NextLevelParts(next.NumberOfTets(), nextEstimate,
+        stats.finishedTets + stats.interfaceTets, level, cap, options);
       stats.seconds = Now() - levelStart;
       levels.push_back(stats);
       if (this->Verbosity > 0)

@@ -482,16 +482,15 @@ void ParallelForEach(int count, int threads, const std::function<void(int)>& tas
     std::rethrow_exception(failure);
 }
 
-int NextLevelParts(const TetMesh& interface, std::int64_t levelTets, int level, int parts,
-  const LevelAdaptOptions& options)
+int NextLevelParts(Index interfaceTets, double estimatedTets, std::int64_t levelTets, int level,
+  int parts, const LevelAdaptOptions& options)
 {
-  const Index tets = interface.NumberOfTets();
-  if (tets == 0)
+  if (interfaceTets == 0)
     return 0;
-  if (level + 1 >= options.maxLevels || tets >= 0.9 * levelTets)
+  if (level + 1 >= options.maxLevels || interfaceTets >= 0.9 * levelTets)
     return 1;
-  const int next = PartsForLevel(EstimatedTets(interface), options.minTetsPerPart, parts);
-  return static_cast<int>(std::min<Index>(next, tets));
+  const int next = PartsForLevel(estimatedTets, options.minTetsPerPart, parts);
+  return static_cast<int>(std::min<Index>(next, interfaceTets));
 }
 
 bool CutLevel(TetMesh& domain, int level, int parts, WorkMode mode, PartitionMethod interfaceMethod,
@@ -593,6 +592,7 @@ LevelAdaptResult AdaptInLevels(
 
   int parts = opts.maxLevels <= 1 ? 1 : std::max(1, opts.parts);
   parts = static_cast<int>(std::min<Index>(parts, mesh.NumberOfTets())); // 0: nothing to do
+  double estimate = EstimatedTets(mesh); // of the level's domain, once remeshed
   for (int level = 1; parts > 0; ++level)
   {
     const double start = Now();
@@ -601,7 +601,7 @@ LevelAdaptResult AdaptInLevels(
     stats.parts = parts;
     stats.cores = std::min(parts, std::max(1, opts.threads));
     stats.domainTets = mesh.NumberOfTets();
-    stats.estimatedTets = EstimatedTets(mesh);
+    stats.estimatedTets = estimate;
     std::vector<TetMesh> pieces;
     if (!CutLevel(mesh, level, parts, opts.workMode, opts.interfaceMethod, pieces, &stats.partWork,
           result.error))
@@ -628,7 +628,9 @@ LevelAdaptResult AdaptInLevels(
     stats.totalFinished = result.finishedTets;
     stats.seconds = Now() - start;
     result.levels.push_back(stats);
-    parts = NextLevelParts(mesh, stats.finishedTets + stats.interfaceTets, level, parts, opts);
+    estimate = mesh.NumberOfTets() > 0 ? EstimatedTets(mesh) : 0.0;
+    parts = NextLevelParts(
+      mesh.NumberOfTets(), estimate, stats.finishedTets + stats.interfaceTets, level, parts, opts);
   }
   result.ok = true;
   return result;

@@ -165,15 +165,17 @@ int PartsForLevel(double estimatedTets, double minTetsPerPart, int previous);
 int FirstLevelParts(double estimatedTets, int cores, double maxTetsPerPart, long long tets);
 
 /**
- * The parts of the level after `level`, whose domain is `interface`: 0 when it
- * is empty (the loop is done); one at options.maxLevels or when it is 90 % or
- * more of `levelTets`, this level's tets once remeshed (finished + interface),
- * so that the loop always ends; otherwise PartsForLevel of its EstimatedTets,
- * never more than its tets. (Against the level's input instead, a level that
- * refines a coarse mesh always looked as if it did not shrink.)
+ * The parts of the level after `level`, whose domain is an interface of
+ * `interfaceTets` tets and `estimatedTets` (EstimatedTets, which the caller
+ * also reports): 0 when it is empty (the loop is done); one at
+ * options.maxLevels or when it is 90 % or more of `levelTets`, this level's
+ * tets once remeshed (finished + interface), so that the loop always ends;
+ * otherwise PartsForLevel of its estimate, never more than its tets.
+ * (Against the level's input instead, a level that refines a coarse mesh
+ * always looked as if it did not shrink.)
  */
-int NextLevelParts(const TetMesh& interface, std::int64_t levelTets, int level, int parts,
-  const LevelAdaptOptions& options);
+int NextLevelParts(Index interfaceTets, double estimatedTets, std::int64_t levelTets, int level,
+  int parts, const LevelAdaptOptions& options);
 
 /**
  * Cuts a level's domain into `parts` pieces (ExtractParts): level 1 by the

@@ -257,11 +257,12 @@ TEST(LevelAdapt, AnInterfaceLargerThanTheCoarseInputStillShrinks)
   paraadapt_test::SetUniformMetric(interface, 0.02);
   LevelAdaptOptions options;
   options.minTetsPerPart = 1000;
-  ASSERT_GT(EstimatedTets(interface), 4 * options.minTetsPerPart);
-  EXPECT_EQ(NextLevelParts(interface, 100 * 384, 1, 4, options), 4);
+  const double estimate = EstimatedTets(interface);
+  ASSERT_GT(estimate, 4 * options.minTetsPerPart);
+  EXPECT_EQ(NextLevelParts(384, estimate, 100 * 384, 1, 4, options), 4);
   // Nearly all of the level carried over: one part, so the loop ends.
-  EXPECT_EQ(NextLevelParts(interface, 400, 1, 4, options), 1);
-  EXPECT_EQ(NextLevelParts(TetMesh(), 400, 1, 4, options), 0);
+  EXPECT_EQ(NextLevelParts(384, estimate, 400, 1, 4, options), 1);
+  EXPECT_EQ(NextLevelParts(0, 0.0, 400, 1, 4, options), 0);
   // The loop itself: a 162-tet cube refined into 4 parts, with the paper's
   // one interface layer (with two, so small a cube hands over 90 % of the
   // level and the loop rightly ends in one part).
