@@ -28,7 +28,7 @@ struct Components
   std::vector<double> work; // per component
   std::vector<Index> key;   // per component: its smallest tet id
   std::vector<Index> begin{ 0 }; // per component + 1: its range in `tets`
-  std::vector<Index> tets;  // the tets of components of parts that have several
+  std::vector<Index> tets;  // the tets of the components labelled (and kept)
 
   int Size() const { return static_cast<int>(this->part.size()); }
   bool Kept(int c) const { return this->begin[c] < this->begin[c + 1]; }
@@ -41,35 +41,33 @@ struct WorkOf
   double operator()(Index t) const { return this->values ? this->values[t] : 1.0; }
 };
 
-/// Breadth-first walk of the part of `seed` (not yet labelled) through face
-/// neighbours of that part: labels what it reaches as a new component and
-/// appends it to `g.tets`. Stops expanding as soon as `remaining` (the
-/// part's unlabelled tets, decremented here) is 0. The work is summed later,
-/// and only for parts of several components.
-void Grow(const TetMesh& mesh, int numberOfParts, std::vector<int>& part, Index seed,
-  Components& g, Index& remaining)
+/// Breadth-first walk through the face neighbours of one part: labels the
+/// component of `seed` (in the part it holds, not labelled yet) with `label`,
+/// appends its tets to `tets` and returns its smallest tet id. Stops
+/// expanding as soon as `remaining` (decremented here) is 0.
+Index GrowLabel(const TetMesh& mesh, std::vector<int>& part, Index seed, int label,
+  std::vector<Index>& tets, Index& remaining)
 {
   const int p = part[seed];
-  const int label = numberOfParts + g.Size();
-  const std::size_t start = g.tets.size();
+  const std::size_t start = tets.size();
   const Index* neighbours = mesh.tetNeighbors.data();
   int* parts = part.data();
-  g.tets.push_back(seed);
+  tets.push_back(seed);
   parts[seed] = label;
   --remaining;
   Index key = seed;
   std::size_t head = start;
-  for (; head < g.tets.size() && remaining > 0; ++head)
+  for (; head < tets.size() && remaining > 0; ++head)
   {
-    if (head + NeighbourLead < g.tets.size())
-      Prefetch(neighbours + 4 * std::size_t(g.tets[head + NeighbourLead]));
-    if (head + PartLead < g.tets.size())
+    if (head + NeighbourLead < tets.size())
+      Prefetch(neighbours + 4 * std::size_t(tets[head + NeighbourLead]));
+    if (head + PartLead < tets.size())
     {
-      const Index* ahead = neighbours + 4 * std::size_t(g.tets[head + PartLead]);
+      const Index* ahead = neighbours + 4 * std::size_t(tets[head + PartLead]);
       for (int f = 0; f < 4; ++f)
         Prefetch(parts + (ahead[f] >> 2)); // -1 >> 2 is -1: a harmless address
     }
-    const Index t = g.tets[head];
+    const Index t = tets[head];
     key = t < key ? t : key;
     for (int f = 0; f < 4; ++f)
     {
@@ -77,13 +75,24 @@ void Grow(const TetMesh& mesh, int numberOfParts, std::vector<int>& part, Index 
       if (n != InvalidIndex && parts[n >> 2] == p)
       {
         parts[n >> 2] = label;
-        g.tets.push_back(n >> 2);
+        tets.push_back(n >> 2);
         --remaining;
       }
     }
   }
-  for (; head < g.tets.size(); ++head) // labelled, not expanded
-    key = g.tets[head] < key ? g.tets[head] : key;
+  for (; head < tets.size(); ++head) // labelled, not expanded
+    key = tets[head] < key ? tets[head] : key;
+  return key;
+}
+
+/// Labels what GrowLabel reaches from `seed` as the next component of `g`
+/// (its tets appended to `g.tets`). `remaining` is the part's unlabelled
+/// tets. The work is summed later, and only for parts of several components.
+void Grow(const TetMesh& mesh, int numberOfParts, std::vector<int>& part, Index seed,
+  Components& g, Index& remaining)
+{
+  const int p = part[seed];
+  const Index key = GrowLabel(mesh, part, seed, numberOfParts + g.Size(), g.tets, remaining);
   g.part.push_back(p);
   g.key.push_back(key);
   g.begin.push_back(static_cast<Index>(g.tets.size()));
@@ -131,33 +140,48 @@ void Label(const TetMesh& mesh, WorkOf workOf, int numberOfParts, std::vector<in
   }
 }
 
-/// The graph CorrectComponentGraph works on. Works are scaled by a power of
-/// two to integers below 2^61 in total, the form the MPI filter gathers.
+/// The components' works scaled by a power of two to integers below 2^61 in
+/// total, the form the MPI filter gathers.
+std::vector<std::int64_t> ScaledWork(const Components& g)
+{
+  double total = 0.0;
+  for (const double w : g.work)
+    total += w;
+  const double scale = total > 0 ? std::ldexp(1.0, 60 - std::ilogb(total)) : 1.0;
+  std::vector<std::int64_t> scaled(g.work.size());
+  for (std::size_t c = 0; c < g.work.size(); ++c)
+    scaled[c] = std::llround(g.work[c] * scale);
+  return scaled;
+}
+
+/// Per part, its primary component by CorrectComponentGraph's rule (most
+/// work, then smallest key); -1 for a part without components.
+std::vector<int> Primaries(
+  const Components& g, const std::vector<std::int64_t>& work, int numberOfParts)
+{
+  std::vector<int> primary(numberOfParts, -1);
+  for (int c = 0; c < g.Size(); ++c)
+  {
+    const int q = primary[g.part[c]];
+    if (q < 0 || work[c] > work[q] || (work[c] == work[q] && g.key[c] < g.key[q]))
+      primary[g.part[c]] = c;
+  }
+  return primary;
+}
+
+/// The graph CorrectComponentGraph works on, from `work` = ScaledWork(g).
 /// Faces are listed only for the components that are not their part's
-/// primary: faces between two primaries never matter to the rules.
+/// primary: faces between two primaries never matter to the rules. A tet
+/// left unlabelled (part[t] a part, not numberOfParts + component) is in its
+/// part's primary.
 ComponentGraph MakeGraph(const TetMesh& mesh, int numberOfParts, const std::vector<int>& part,
-  const Components& g)
+  const Components& g, std::vector<std::int64_t> work, const std::vector<int>& primary)
 {
   const int count = g.Size();
   ComponentGraph graph;
   graph.part = g.part;
   graph.key.assign(g.key.begin(), g.key.end());
-  double total = 0.0;
-  for (const double w : g.work)
-    total += w;
-  const double scale = total > 0 ? std::ldexp(1.0, 60 - std::ilogb(total)) : 1.0;
-  graph.work.resize(count);
-  for (int c = 0; c < count; ++c)
-    graph.work[c] = std::llround(g.work[c] * scale);
-
-  std::vector<int> primary(numberOfParts, -1); // CorrectComponentGraph's rule
-  for (int c = 0; c < count; ++c)
-  {
-    const int q = primary[g.part[c]];
-    if (q < 0 || graph.work[c] > graph.work[q] ||
-      (graph.work[c] == graph.work[q] && graph.key[c] < graph.key[q]))
-      primary[g.part[c]] = c;
-  }
+  graph.work = std::move(work);
   std::vector<int> seen(count, -1); // per neighbour: the last component that listed it
   for (int c = 0; c < count; ++c)
   {
@@ -168,7 +192,10 @@ ComponentGraph MakeGraph(const TetMesh& mesh, int numberOfParts, const std::vect
       for (int f = 0; f < 4; ++f)
       {
         const Index n = mesh.NeighborTet(g.tets[i], f);
-        const int d = n == InvalidIndex ? -1 : part[n] - numberOfParts;
+        const int label = n == InvalidIndex ? -1 : part[n];
+        const int d = label >= numberOfParts ? label - numberOfParts
+          : label >= 0                       ? primary[label]
+                                             : -1;
         if (d >= 0 && d != c && seen[d] != c)
         {
           seen[d] = c;
@@ -178,6 +205,32 @@ ComponentGraph MakeGraph(const TetMesh& mesh, int numberOfParts, const std::vect
     }
   }
   return graph;
+}
+
+/// Label's work when the partitioner listed the components
+/// (`seeds.components`): the primaries are left as they are, and only the
+/// other components are walked and labelled.
+void LabelOthers(const TetMesh& mesh, int numberOfParts, std::vector<int>& part,
+  const PartSeeds& seeds, Components& g, std::vector<std::int64_t>& work,
+  std::vector<int>& primary)
+{
+  for (const PartSeeds::Component& c : seeds.components)
+  {
+    g.part.push_back(c.part);
+    g.key.push_back(c.key);
+    g.work.push_back(c.work);
+  }
+  work = ScaledWork(g);
+  primary = Primaries(g, work, numberOfParts);
+  for (int c = 0; c < g.Size(); ++c)
+  {
+    if (primary[g.part[c]] != c)
+    {
+      Index remaining = seeds.components[c].count;
+      GrowLabel(mesh, part, seeds.components[c].root, numberOfParts + c, g.tets, remaining);
+    }
+    g.begin.push_back(static_cast<Index>(g.tets.size()));
+  }
 }
 
 /// The public entry's checks, and the seeds the partitioner would have given.
@@ -299,20 +352,41 @@ void CorrectComponents(const TetMesh& mesh, const double* work, int numberOfPart
   if (mesh.TetCapacity() > std::numeric_limits<int>::max() - numberOfParts)
     throw std::invalid_argument("CorrectComponents: too many tets to label in place");
   Components g;
-  Label(mesh, WorkOf{ work }, numberOfParts, part, seeds ? *seeds : own, g);
-  const ComponentCorrection c =
-    CorrectComponentGraph(MakeGraph(mesh, numberOfParts, part, g), numberOfParts);
+  std::vector<std::int64_t> scaled;
+  std::vector<int> primary;
+  const bool listed = seeds && !seeds->components.empty();
+  if (listed)
+    LabelOthers(mesh, numberOfParts, part, *seeds, g, scaled, primary);
+  else
+  {
+    Label(mesh, WorkOf{ work }, numberOfParts, part, seeds ? *seeds : own, g);
+    scaled = ScaledWork(g);
+    primary = Primaries(g, scaled, numberOfParts);
+  }
+  const ComponentCorrection c = CorrectComponentGraph(
+    MakeGraph(mesh, numberOfParts, part, g, std::move(scaled), primary), numberOfParts);
   before = c.componentsBefore;
   after = c.componentsAfter;
 
-  // Back from labels to parts. Every live tet of a part is labelled, and a
-  // hole's part was < 0 (PartSeeds' contract) or is checked here.
-  const Index nt = mesh.TetCapacity();
-  for (Index t = 0; t < nt; ++t)
+  // Back from labels to parts: primaries keep their part, so with listed
+  // components only the labelled ones (kept in g.tets) are visited. Without,
+  // every live tet of a part is labelled, and a hole's part was < 0
+  // (PartSeeds' contract) or is checked here.
+  if (listed)
   {
-    const int label = part[t] - numberOfParts;
-    if (label >= 0 && (seeds || mesh.IsTetAlive(t)))
-      part[t] = c.part[label];
+    for (int k = 0; k < g.Size(); ++k)
+      for (Index i = g.begin[k]; i < g.begin[k + 1]; ++i)
+        part[g.tets[i]] = c.part[k];
+  }
+  else
+  {
+    const Index nt = mesh.TetCapacity();
+    for (Index t = 0; t < nt; ++t)
+    {
+      const int label = part[t] - numberOfParts;
+      if (label >= 0 && (seeds || mesh.IsTetAlive(t)))
+        part[t] = c.part[label];
+    }
   }
   if (partWork)
   {

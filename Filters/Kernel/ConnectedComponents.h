@@ -60,13 +60,31 @@ struct PartSeeds
   std::vector<Index> count;
   std::vector<double> work;
   bool countTets = false; // every tet counts 1 (work all 0, or all exactly 1): work is not read
+
+  /// One connected component of a part, as a walk that grows every
+  /// component from a root found it (BFS with restart: a part's front that
+  /// runs dry has reached every free neighbour of its component).
+  struct Component
+  {
+    int part;
+    Index root;  // a tet of it
+    Index count; // its live tets
+    double work;
+    Index key; // its smallest tet id
+  };
+  /// Every component of every part, or empty when the partitioner does not
+  /// know them. Given, the correction walks only the components that move.
+  std::vector<Component> components;
 };
 
 /**
  * CorrectComponents as PartitionTets calls it: `work` may be null (every tet
  * counts 1); `seeds`, if given, must be exact (it is trusted: `part` is then
  * not checked, and must be < 0 on holes); `partWork`, if given, receives
- * every part's work after the correction (summed per component).
+ * every part's work after the correction (summed per component). With
+ * `seeds.components` listed, no part is walked whole: only the components
+ * that are not their part's primary are labelled and looked at, so the cost
+ * is that of the components that move, not of the mesh.
  */
 void CorrectComponents(const TetMesh& mesh, const double* work, int numberOfParts,
   std::vector<int>& part, std::vector<int>& before, std::vector<int>& after,

@@ -169,6 +169,14 @@ struct CutState
 /// (the head goes back with the rest). The front is marked in `part` itself
 /// (Queued), so no per-tet flags are allocated; dropped tets go back to -1.
 /// Every enqueue follows the assignment of a neighbour, so O(4 n) in all.
+///
+/// With `restart` the walk also lists the components of the parts in
+/// `state.seeds.components`: every tet it takes is a face neighbour of an
+/// earlier tet of the same component, and a front that runs dry within a
+/// part has reached every free neighbour of its component, so the next root
+/// of that part starts one that touches none of its earlier ones. (Without
+/// restart, a part grows from the front its predecessor left, so its tets
+/// are not found root by root.)
 template <class NextRoot>
 void WalkFront(const TetMesh& mesh, WorkOf w, bool restart, bool sweep, CutState& state,
   std::vector<int>& part, NextRoot nextRoot)
@@ -178,13 +186,17 @@ void WalkFront(const TetMesh& mesh, WorkOf w, bool restart, bool sweep, CutState
   std::vector<Index> queue;
   std::size_t head = 0;
   const Index live = mesh.NumberOfTets();
+  std::vector<PartSeeds::Component>& components = state.seeds.components;
+  components.clear();
   for (Index assigned = 0; assigned < live; ++assigned)
   {
+    bool root = false; // t starts a component (if its part does not already)
     if (head == queue.size())
     {
       queue.assign(1, nextRoot()); // nothing is queued now: every tet is -1 or assigned
       part[queue[0]] = Queued;
       head = 0;
+      root = true;
     }
     else if (head > 4096 && 2 * head > queue.size())
     {
@@ -221,13 +233,24 @@ void WalkFront(const TetMesh& mesh, WorkOf w, bool restart, bool sweep, CutState
       open = true;
     }
     const int previous = state.cutter.Part();
-    part[t] = state.Take(t, w(t), open);
+    const double wt = w(t);
+    part[t] = state.Take(t, wt, open);
     if (restart && part[t] != previous)
     {
       for (std::size_t h = head; h < queue.size(); ++h)
         part[queue[h]] = -1;
       queue.clear();
       head = 0;
+      root = true;
+    }
+    if (restart)
+    {
+      if (root)
+        components.push_back({ part[t], t, 0, 0.0, t });
+      PartSeeds::Component& c = components.back();
+      ++c.count;
+      c.work += wt;
+      c.key = t < c.key ? t : c.key;
     }
     for (int f = 0; f < 4; ++f)
     {

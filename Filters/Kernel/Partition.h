@@ -87,8 +87,10 @@ struct PartitionResult
  * Needs adjacency. Returns false, with `result.error` naming the first
  * offending tet, on bad work, numberOfParts < 1 or more parts than live tets.
  * O(capacity + points): a check of the input and of the tet order, one
- * walk, one labelling walk per part (see CorrectComponents), a pass to apply
- * the correction, and the balancing's fronts. The memory of `result.part` is
+ * walk, then for Hilbert and BFS one labelling walk per part and a pass to
+ * apply the correction (see CorrectComponents); the restarted fronts list
+ * their parts' components as they cut, so their correction walks only the
+ * stray components. Then the balancing's fronts. The memory of `result.part` is
  * reused: callers that partition repeatedly should keep their result.
  */
 bool PartitionTets(const TetMesh& mesh, const std::vector<double>& work, int numberOfParts,

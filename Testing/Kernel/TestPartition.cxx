@@ -676,3 +676,51 @@ TEST(Partition, RestartAtTheFirstFreeTetLeavesNoneBehind)
   EXPECT_EQ(leftBehind(PartitionMethod::BFSRestartHilbert), 0);
   EXPECT_GT(leftBehind(PartitionMethod::BFSRestart), 0);
 }
+
+// BFS with restart lists the components of its parts as it cuts, and the
+// correction then walks only the components that move. The result must be
+// the labelling walk's: the cut, corrected by the public CorrectComponents
+// (which labels every tet) and balanced, for both restarted methods, on an
+// interface mesh whose fronts leave many stray pieces, with unit work and
+// with uneven integer work (exact sums, so the primaries are the same), and
+// with holes.
+TEST(Partition, CorrectionOfListedComponentsIsTheLabellingOne)
+{
+  TetMesh mesh = PreparedCube(20);
+  PartitionResult level1;
+  ASSERT_TRUE(PartitionTets(mesh, UnitWork(mesh), 16, PartitionMethod::Hilbert, level1));
+  TetMesh interfaceMesh, completed;
+  SplitByInterface(mesh, level1.part, interfaceMesh, completed);
+  TetMesh holed = interfaceMesh;
+  for (Index t = 7; t < holed.TetCapacity(); t += 97)
+    holed.RemoveTet(t);
+  std::vector<double> uneven(interfaceMesh.TetCapacity());
+  for (Index t = 0; t < interfaceMesh.TetCapacity(); ++t)
+    uneven[t] = 1.0 + t % 5;
+  for (const TetMesh* m : { &interfaceMesh, &holed })
+  {
+    for (const std::vector<double>& work : { UnitWork(*m), uneven })
+    {
+      for (const PartitionMethod method :
+        { PartitionMethod::BFSRestart, PartitionMethod::BFSRestartHilbert })
+      {
+        SCOPED_TRACE(std::string(PartitionMethodName(method)) + (m == &holed ? ", holes" : "") +
+          (work[1] != 1.0 ? ", uneven work" : ""));
+        PartitionResult listed, cut;
+        ASSERT_TRUE(PartitionTets(*m, work, 16, method, listed)) << listed.error;
+        ASSERT_TRUE(CutTets(*m, work, 16, method, cut)) << cut.error;
+        std::vector<int> before, after;
+        CorrectComponents(*m, work, 16, cut.part, before, after);
+        BalanceParts(*m, work, 16, cut.part);
+        int strays = 0;
+        for (const int c : before)
+          strays += c - 1;
+        EXPECT_GT(strays, 16); // the walk's listing is tested on stray pieces
+        EXPECT_EQ(listed.componentsBefore, before);
+        EXPECT_EQ(listed.componentsAfter, after);
+        EXPECT_EQ(listed.part, cut.part);
+        ExpectValidResult(*m, work, 16, listed);
+      }
+    }
+  }
+}
