@@ -395,24 +395,10 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Sum
 {
   vtkParaAdaptStepTimer timer("ComponentCorrection");
   Result result;
-  const std::vector<std::int64_t> faces = paraadapt::CountInterfaceFaces(mesh, part, numberOfParts);
-  std::vector<long long> interface(faces.begin(), faces.end()), tets(numberOfParts, 0);
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-  {
-    if (mesh.IsTetAlive(t) && part[t] >= 0)
-    {
-      ++tets[part[t]];
-    }
-  }
-  const std::vector<Index> tetOfTriangle = mesh.TetOfEachTriangle();
-  result.trianglePart.assign(mesh.TriangleCapacity(), -1);
-  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
-  {
-    if (mesh.IsTriangleAlive(s) && tetOfTriangle[s] != paraadapt::InvalidIndex)
-    {
-      result.trianglePart[s] = part[tetOfTriangle[s]];
-    }
-  }
+  paraadapt::PartSummary summary = paraadapt::SummarizeParts(mesh, part, numberOfParts);
+  std::vector<long long> interface(summary.interfaceFaces.begin(), summary.interfaceFaces.end()),
+    tets(summary.tets.begin(), summary.tets.end());
+  result.trianglePart.swap(summary.trianglePart);
   if (controller && controller->GetNumberOfProcesses() > 1)
   {
     std::vector<long long> sums(numberOfParts);

@@ -4,6 +4,7 @@
 
 #include "ConnectedComponents.h"
 #include "PartitionBalance.h"
+#include "TriangleBuckets.h"
 
 #include <algorithm>
 #include <cmath>
@@ -421,5 +422,67 @@ std::vector<std::int64_t> CountInterfaceFaces(
     }
   }
   return faces;
+}
+
+PartSummary SummarizeParts(const TetMesh& mesh, const std::vector<int>& part, int numberOfParts)
+{
+  const Index nt = mesh.TetCapacity();
+  if (mesh.TetCapacity() > 0 && !mesh.HasAdjacency())
+    throw std::invalid_argument("SummarizeParts needs the mesh adjacency");
+  if (part.size() != static_cast<std::size_t>(nt))
+    throw std::invalid_argument("SummarizeParts: one part per tet slot expected");
+  PartSummary summary;
+  summary.interfaceFaces.assign(std::max(numberOfParts, 0), 0);
+  summary.tets.assign(summary.interfaceFaces.size(), 0);
+  summary.trianglePart.assign(mesh.TriangleCapacity(), -1);
+  const TriangleBuckets known(mesh);
+  std::vector<char> found(mesh.TriangleCapacity(), 0);
+  Index open = known.Size();
+  const Index* neighbours = mesh.tetNeighbors.data();
+  const auto lookUp = [&](Index t, int f, int p)
+  {
+    const Index* v = mesh.Tet(t);
+    Index a = v[TetMesh::FaceVertex(f, 0)], b = v[TetMesh::FaceVertex(f, 1)],
+          c = v[TetMesh::FaceVertex(f, 2)];
+    SortThree(a, b, c);
+    known.ForEach(a, b, c, [&](Index s) {
+      if (!found[s])
+      {
+        found[s] = 1;
+        summary.trianglePart[s] = p;
+        --open;
+      }
+    });
+  };
+  // In tet order, so that a triangle gets the part of its smallest tet, as
+  // with TetOfEachTriangle; boundary faces (one tet) first.
+  for (Index t = 0; t < nt; ++t)
+  {
+    if (!mesh.IsTetAlive(t))
+      continue;
+    const int p = part[t];
+    if (p >= numberOfParts)
+      throw std::invalid_argument("SummarizeParts: part of tet " + std::to_string(t) +
+        " is not below the number of parts");
+    if (p >= 0)
+      ++summary.tets[p];
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = neighbours[4 * std::size_t(t) + f];
+      if (n == InvalidIndex)
+      {
+        if (open > 0)
+          lookUp(t, f, p);
+      }
+      else if (p >= 0 && part[n >> 2] >= 0 && part[n >> 2] != p)
+        ++summary.interfaceFaces[p];
+    }
+  }
+  for (Index t = 0; open > 0 && t < nt; ++t)
+    if (mesh.IsTetAlive(t))
+      for (int f = 0; f < 4; ++f)
+        if (neighbours[4 * std::size_t(t) + f] != InvalidIndex)
+          lookUp(t, f, part[t]);
+  return summary;
 }
 } // namespace paraadapt

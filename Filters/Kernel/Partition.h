@@ -107,6 +107,21 @@ bool CutTets(const TetMesh& mesh, const std::vector<double>& work, int numberOfP
 /// Needs adjacency. Throws std::invalid_argument on a part >= numberOfParts.
 std::vector<std::int64_t> CountInterfaceFaces(
   const TetMesh& mesh, const std::vector<int>& part, int numberOfParts);
+
+/// What a partition that needs no correction is reported by (MeshPartition's
+/// gathered levels, whose parts the kernel has corrected already).
+struct PartSummary
+{
+  std::vector<std::int64_t> interfaceFaces; // per part, as CountInterfaceFaces
+  std::vector<std::int64_t> tets;           // per part, its live tets
+  std::vector<int> trianglePart; // per triangle slot: part of its TetOfEachTriangle tet, or -1
+};
+
+/// CountInterfaceFaces, the tets of each part and the part of every
+/// triangle, in one pass over the tets (a second one only for triangles on
+/// interior faces). Needs adjacency. Throws std::invalid_argument as
+/// CountInterfaceFaces does.
+PartSummary SummarizeParts(const TetMesh& mesh, const std::vector<int>& part, int numberOfParts);
 } // namespace paraadapt
 
 #endif

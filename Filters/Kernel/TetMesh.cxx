@@ -3,6 +3,7 @@
 #include "Permutation.h"
 
 #include "HugePages.h"
+#include "TriangleBuckets.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -16,20 +17,6 @@ const int TetMesh::FaceTable[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 
 
 namespace
 {
-/// A face filed in the bucket of its smallest vertex: the two other vertices
-/// (sorted) identify it inside the bucket.
-struct BucketFace
-{
-  Index second;
-  Index third;
-  Index halfFace; // 4*t+f, or a triangle id
-};
-
-bool SameFace(const BucketFace& x, const BucketFace& y)
-{
-  return x.second == y.second && x.third == y.third;
-}
-
 /// Sorted vertices of face f of tet t.
 void SortedFace(const Index* tet, int f, Index& a, Index& b, Index& c)
 {
@@ -83,32 +70,6 @@ void BucketTetFaces(const TetMesh& mesh, std::vector<Index>& offsets, std::vecto
       SortedFace(mesh.Tet(t), f, a, b, c);
       faces[cursor[a]++] = 4 * t + f;
     }
-  }
-}
-
-/// The live triangles filed by their smallest vertex (CSR over the points),
-/// for O(1) lookups of a face among them.
-void BucketTriangles(
-  const TetMesh& mesh, std::vector<Index>& offsets, std::vector<BucketFace>& known)
-{
-  const Index np = mesh.NumberOfPoints();
-  const Index ns = mesh.TriangleCapacity();
-  offsets.assign(static_cast<std::size_t>(np) + 1, 0);
-  for (Index s = 0; s < ns; ++s)
-  {
-    if (mesh.IsTriangleAlive(s))
-      ++offsets[*std::min_element(mesh.Triangle(s), mesh.Triangle(s) + 3) + 1];
-  }
-  PrefixSum(offsets);
-  known.resize(offsets[np]);
-  std::vector<Index> cursor(offsets.begin(), offsets.end() - 1);
-  for (Index s = 0; s < ns; ++s)
-  {
-    if (!mesh.IsTriangleAlive(s))
-      continue;
-    Index a = mesh.Triangle(s)[0], b = mesh.Triangle(s)[1], c = mesh.Triangle(s)[2];
-    SortThree(a, b, c);
-    known[cursor[a]++] = { b, c, s };
   }
 }
 
@@ -303,10 +264,7 @@ Index TetMesh::AddMissingBoundaryTriangles(int ref)
   {
     BuildAdjacency();
   }
-  std::vector<Index> offsets;
-  std::vector<BucketFace> known;
-  BucketTriangles(*this, offsets, known);
-
+  const TriangleBuckets known(*this);
   Index added = 0;
   const Index nt = TetCapacity();
   for (Index t = 0; t < nt; ++t)
@@ -319,10 +277,7 @@ Index TetMesh::AddMissingBoundaryTriangles(int ref)
         continue;
       Index a, b, c;
       SortedFace(Tet(t), f, a, b, c);
-      const BucketFace key{ b, c, InvalidIndex };
-      const auto first = known.begin() + offsets[a];
-      const auto last = known.begin() + offsets[a + 1];
-      if (std::any_of(first, last, [&](const BucketFace& k) { return SameFace(k, key); }))
+      if (known.Contains(a, b, c))
         continue;
       const Index* v = Tet(t);
       AddTriangle(v[FaceTable[f][0]], v[FaceTable[f][1]], v[FaceTable[f][2]], ref);
@@ -335,10 +290,8 @@ Index TetMesh::AddMissingBoundaryTriangles(int ref)
 std::vector<Index> TetMesh::TetOfEachTriangle() const
 {
   std::vector<Index> tetOf(TriangleCapacity(), InvalidIndex);
-  std::vector<Index> offsets;
-  std::vector<BucketFace> known;
-  BucketTriangles(*this, offsets, known);
-  Index open = static_cast<Index>(known.size());
+  const TriangleBuckets known(*this);
+  Index open = known.Size();
   const Index nt = TetCapacity();
   const bool adjacency = HasAdjacency();
   // In increasing tet order, so the first tet found is the smallest.
@@ -354,13 +307,13 @@ std::vector<Index> TetMesh::TetOfEachTriangle() const
           continue;
         Index a, b, c;
         SortedFace(Tet(t), f, a, b, c);
-        for (Index k = offsets[a]; k < offsets[a + 1]; ++k)
-          if (known[k].second == b && known[k].third == c &&
-            tetOf[known[k].halfFace] == InvalidIndex)
+        known.ForEach(a, b, c, [&](Index s) {
+          if (tetOf[s] == InvalidIndex)
           {
-            tetOf[known[k].halfFace] = t;
+            tetOf[s] = t;
             --open;
           }
+        });
       }
     }
   };

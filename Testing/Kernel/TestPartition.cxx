@@ -724,3 +724,58 @@ TEST(Partition, CorrectionOfListedComponentsIsTheLabellingOne)
     }
   }
 }
+
+// SummarizeParts is CountInterfaceFaces, a count of each part's tets and
+// the part of every triangle's TetOfEachTriangle tet, in one pass: checked
+// against those on an interface mesh (constrained triangles on its
+// boundary), with holes, tets outside every part, a triangle on an interior
+// face, a duplicated triangle and a triangle that no tet bounds.
+TEST(Partition, SummaryIsTheCountsAndTheTrianglesTets)
+{
+  TetMesh cube = PreparedCube(10);
+  PartitionResult level1;
+  ASSERT_TRUE(PartitionTets(cube, UnitWork(cube), 8, PartitionMethod::Hilbert, level1));
+  TetMesh mesh, completed;
+  SplitByInterface(cube, level1.part, mesh, completed);
+  ASSERT_GT(mesh.NumberOfTriangles(), 100);
+  for (Index t = 3; t < mesh.TetCapacity(); t += 41)
+    mesh.RemoveTet(t);
+  mesh.BuildAdjacency();
+  Index interior = InvalidIndex;
+  for (Index t = 0; t < mesh.TetCapacity() && interior == InvalidIndex; ++t)
+    if (mesh.IsTetAlive(t) && mesh.NeighborTet(t, 0) != InvalidIndex)
+      interior = t;
+  ASSERT_NE(interior, InvalidIndex);
+  const Index* v = mesh.Tet(interior);
+  mesh.AddTriangle(v[1], v[2], v[3], 0); // on an interior face
+  mesh.AddTriangle(mesh.Triangle(0)[0], mesh.Triangle(0)[2], mesh.Triangle(0)[1], -1); // a copy
+  const Index alone = mesh.AddPoint({ 5.0, 5.0, 5.0 }); // in no tet
+  mesh.AddTriangle(v[0], v[1], alone, 0);                // so on no face
+  PartitionResult r;
+  ASSERT_TRUE(PartitionTets(mesh, UnitWork(mesh), 6, PartitionMethod::BFSRestart, r));
+  std::vector<int> part = r.part;
+  for (Index t = 5; t < mesh.TetCapacity(); t += 13)
+    if (mesh.IsTetAlive(t) && t != interior)
+      part[t] = -1;
+  ASSERT_GE(part[interior], 0);
+
+  const PartSummary summary = SummarizeParts(mesh, part, 6);
+  EXPECT_EQ(summary.interfaceFaces, CountInterfaceFaces(mesh, part, 6));
+  std::vector<std::int64_t> tets(6, 0);
+  for (Index t = 0; t < mesh.TetCapacity(); ++t)
+    if (mesh.IsTetAlive(t) && part[t] >= 0)
+      ++tets[part[t]];
+  EXPECT_EQ(summary.tets, tets);
+  const std::vector<Index> tetOf = mesh.TetOfEachTriangle();
+  std::vector<int> expected(mesh.TriangleCapacity(), -1);
+  for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
+    if (tetOf[s] != InvalidIndex)
+      expected[s] = part[tetOf[s]];
+  EXPECT_EQ(summary.trianglePart, expected);
+  EXPECT_EQ(tetOf[mesh.TriangleCapacity() - 3], interior);
+  EXPECT_EQ(summary.trianglePart[mesh.TriangleCapacity() - 3], part[interior]);
+  EXPECT_EQ(summary.trianglePart[mesh.TriangleCapacity() - 2], summary.trianglePart[0]);
+  EXPECT_EQ(summary.trianglePart[mesh.TriangleCapacity() - 1], -1);
+  EXPECT_THROW(SummarizeParts(mesh, std::vector<int>(mesh.TetCapacity(), 6), 6),
+    std::invalid_argument);
+}
