@@ -1,12 +1,12 @@
 """Partition filters under MPI: times and interface faces per level.
 
-    mpiexec -n R pvbatch Testing/Benchmarks/bench_partition_mpi.py <ParaAdapt.so> [n] [parts] [runs] [cube.vtu]
+    mpiexec -n R pvbatch Testing/Benchmarks/bench_partition_mpi.py <ParaAdapt.so> [n] [parts] [runs] [cube.vtu] [method]
 
 A cube of about 5 n^3 tets (Wavelet of n^3 voxels, Tetrahedralize), spread
 over the ranks (RedistributeDataSet). With a .vtu name the cube is made once
 on one rank and saved there, then read back by every later run, so that runs
 on different rank counts see the same mesh. Then: MeshPartition Hilbert (level 1),
-InterfaceExtraction, MeshPartition BFSRestart on the interface (level 2),
+InterfaceExtraction, MeshPartition BFSRestart (or `method`) on the interface (level 2),
 BFSRestart on the level-1 mesh itself (the per-rank BFS approximation, whose
 interface faces are compared between rank counts), and level 2 again from an
 interface that is not gathered (GatherInterface off: each rank partitions the
@@ -34,7 +34,8 @@ pa.load_plugin(plugin, globals())
 _, ranks = pa.rank_info()
 
 half = n // 2
-saved = sys.argv[5] if len(sys.argv) > 5 else None
+saved = sys.argv[5] if len(sys.argv) > 5 and sys.argv[5] != "-" else None
+level2_method = sys.argv[6] if len(sys.argv) > 6 else "BFSRestart"
 if saved and os.path.exists(saved):
     cube = OpenDataFile(saved)
 else:
@@ -94,7 +95,7 @@ def partition(source, method):
 t1, level1 = timed(partition(mesh, "Hilbert"))
 ts, split = timed(lambda: InterfaceExtraction(Input=level1, Partition=["CELLS", "partition"]))
 interface = OutputPort(split, 0)
-t2, level2 = timed(partition(interface, "BFSRestart"))
+t2, level2 = timed(partition(interface, level2_method))
 tb, bfs1 = timed(partition(mesh, "BFSRestart"))
 # Level 2 without the gather: each rank partitions the interface tets it holds.
 tsk, kept = timed(lambda: InterfaceExtraction(Input=level1, Partition=["CELLS", "partition"],
@@ -106,7 +107,7 @@ print("| step | tets | time (s) | interface faces |")
 print("|---|---|---|---|")
 print("| level 1, Hilbert | %d | %.3f | %d |" % (tets, t1, faces(level1)))
 print("| InterfaceExtraction | %d | %.3f | |" % (tets, ts))
-print("| level 2, BFSRestart | %d | %.3f | %d |" % (counted_tets(level2), t2, faces(level2)))
+print("| level 2, %s | %d | %.3f | %d |" % (level2_method, counted_tets(level2), t2, faces(level2)))
 print("| level 1, BFSRestart (per rank) | %d | %.3f | %d |" % (tets, tb, faces(bfs1)))
 print("| InterfaceExtraction, not gathered | %d | %.3f | |" % (tets, tsk))
 print("| level 2, BFSRestart per rank (not gathered) | %d | %.3f | %d |"
