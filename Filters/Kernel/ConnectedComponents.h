@@ -61,8 +61,8 @@ struct PartSeeds
   std::vector<double> work;
   bool countTets = false; // every tet counts 1 (work all 0, or all exactly 1): work is not read
 
-  /// One connected component of a part, as a walk that grows every
-  /// component from a root found it (BFS with restart: a part's front that
+  /// One connected component of a part, as found by a walk that grows each
+  /// component from a root of its own (BFS with restart: a part's front that
   /// runs dry has reached every free neighbour of its component).
   struct Component
   {

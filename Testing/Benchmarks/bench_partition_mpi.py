@@ -6,7 +6,8 @@ A cube of about 5 n^3 tets (Wavelet of n^3 voxels, Tetrahedralize), spread
 over the ranks (RedistributeDataSet). With a .vtu name the cube is made once
 on one rank and saved there, then read back by every later run, so that runs
 on different rank counts see the same mesh. Then: MeshPartition Hilbert (level 1),
-InterfaceExtraction, MeshPartition BFSRestart (or `method`) on the interface (level 2),
+InterfaceExtraction, MeshPartition BFSRestart (or `method`) on the interface (level 2)
+and the same again on the interface of level 2 (level 3),
 BFSRestart on the level-1 mesh itself (the per-rank BFS approximation, whose
 interface faces are compared between rank counts), and level 2 again from an
 interface that is not gathered (GatherInterface off: each rank partitions the
@@ -96,6 +97,9 @@ t1, level1 = timed(partition(mesh, "Hilbert"))
 ts, split = timed(lambda: InterfaceExtraction(Input=level1, Partition=["CELLS", "partition"]))
 interface = OutputPort(split, 0)
 t2, level2 = timed(partition(interface, level2_method))
+# Level 3: the interface of level 2, gathered again, cut the same way.
+_, split2 = timed(lambda: InterfaceExtraction(Input=level2, Partition=["CELLS", "partition"]))
+t3, level3 = timed(partition(OutputPort(split2, 0), level2_method))
 tb, bfs1 = timed(partition(mesh, "BFSRestart"))
 # Level 2 without the gather: each rank partitions the interface tets it holds.
 tsk, kept = timed(lambda: InterfaceExtraction(Input=level1, Partition=["CELLS", "partition"],
@@ -108,6 +112,7 @@ print("|---|---|---|---|")
 print("| level 1, Hilbert | %d | %.3f | %d |" % (tets, t1, faces(level1)))
 print("| InterfaceExtraction | %d | %.3f | |" % (tets, ts))
 print("| level 2, %s | %d | %.3f | %d |" % (level2_method, counted_tets(level2), t2, faces(level2)))
+print("| level 3, %s | %d | %.3f | %d |" % (level2_method, counted_tets(level3), t3, faces(level3)))
 print("| level 1, BFSRestart (per rank) | %d | %.3f | %d |" % (tets, tb, faces(bfs1)))
 print("| InterfaceExtraction, not gathered | %d | %.3f | |" % (tets, tsk))
 print("| level 2, BFSRestart per rank (not gathered) | %d | %.3f | %d |"

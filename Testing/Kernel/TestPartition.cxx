@@ -682,8 +682,11 @@ TEST(Partition, RestartAtTheFirstFreeTetLeavesNoneBehind)
 // the labelling walk's: the cut, corrected by the public CorrectComponents
 // (which labels every tet) and balanced, for both restarted methods, on an
 // interface mesh whose fronts leave many stray pieces, with unit work and
-// with uneven integer work (exact sums, so the primaries are the same), and
-// with holes.
+// with uneven integer work, with holes, and with its tets out of min-vertex
+// order (as a gathered level has them: the roots then come from the sorted
+// order list). With fractional work the component works are summed in
+// another order than the labelling walk's, so a near tie may fall the other
+// way: that case is only checked for validity.
 TEST(Partition, CorrectionOfListedComponentsIsTheLabellingOne)
 {
   TetMesh mesh = PreparedCube(20);
@@ -694,18 +697,38 @@ TEST(Partition, CorrectionOfListedComponentsIsTheLabellingOne)
   TetMesh holed = interfaceMesh;
   for (Index t = 7; t < holed.TetCapacity(); t += 97)
     holed.RemoveTet(t);
-  std::vector<double> uneven(interfaceMesh.TetCapacity());
-  for (Index t = 0; t < interfaceMesh.TetCapacity(); ++t)
-    uneven[t] = 1.0 + t % 5;
-  for (const TetMesh* m : { &interfaceMesh, &holed })
+  TetMesh shuffled; // the same tets, in an order far from min-vertex order
+  shuffled.coords = interfaceMesh.coords;
+  const Index nt = interfaceMesh.TetCapacity();
+  for (Index i = 0; i < nt; ++i)
   {
-    for (const std::vector<double>& work : { UnitWork(*m), uneven })
+    const Index* v = interfaceMesh.Tet((i * 7919) % nt); // 7919 is prime, nt is not a multiple
+    shuffled.AddTet(v[0], v[1], v[2], v[3]);
+  }
+  shuffled.BuildAdjacency();
+  ASSERT_NE(nt % 7919, 0);
+  const std::vector<Index> order = TetsByMinVertex(shuffled);
+  ASSERT_FALSE(std::is_sorted(order.begin(), order.end())); // not in min-vertex order
+  std::vector<double> uneven(nt), fractional(nt);
+  for (Index t = 0; t < nt; ++t)
+  {
+    uneven[t] = 1.0 + t % 5;
+    fractional[t] = t % 7 == 0 ? 0.0 : 0.1 * (1 + t % 3);
+  }
+  const std::vector<double> ones = UnitWork(interfaceMesh);
+  const std::vector<double>* works[] = { &ones, &uneven, &fractional };
+  const char* workNames[] = { "unit work", "uneven work", "fractional work" };
+  for (const TetMesh* m : { &interfaceMesh, &holed, &shuffled })
+  {
+    for (int k = 0; k < 3; ++k)
     {
+      const std::vector<double>& work = *works[k];
+      const bool exact = k < 2; // sums of integers do not depend on their order
       for (const PartitionMethod method :
         { PartitionMethod::BFSRestart, PartitionMethod::BFSRestartHilbert })
       {
         SCOPED_TRACE(std::string(PartitionMethodName(method)) + (m == &holed ? ", holes" : "") +
-          (work[1] != 1.0 ? ", uneven work" : ""));
+          (m == &shuffled ? ", shuffled" : "") + ", " + workNames[k]);
         PartitionResult listed, cut;
         ASSERT_TRUE(PartitionTets(*m, work, 16, method, listed)) << listed.error;
         ASSERT_TRUE(CutTets(*m, work, 16, method, cut)) << cut.error;
@@ -717,8 +740,11 @@ TEST(Partition, CorrectionOfListedComponentsIsTheLabellingOne)
           strays += c - 1;
         EXPECT_GT(strays, 16); // the walk's listing is tested on stray pieces
         EXPECT_EQ(listed.componentsBefore, before);
-        EXPECT_EQ(listed.componentsAfter, after);
-        EXPECT_EQ(listed.part, cut.part);
+        if (exact)
+        {
+          EXPECT_EQ(listed.componentsAfter, after);
+          EXPECT_EQ(listed.part, cut.part);
+        }
         ExpectValidResult(*m, work, 16, listed);
       }
     }
@@ -748,16 +774,22 @@ TEST(Partition, SummaryIsTheCountsAndTheTrianglesTets)
   ASSERT_NE(interior, InvalidIndex);
   const Index* v = mesh.Tet(interior);
   mesh.AddTriangle(v[1], v[2], v[3], 0); // on an interior face
-  mesh.AddTriangle(mesh.Triangle(0)[0], mesh.Triangle(0)[2], mesh.Triangle(0)[1], -1); // a copy
+  const std::vector<Index> tetsBefore = mesh.TetOfEachTriangle();
+  Index copied = 0; // a triangle that a tet bounds, copied reversed
+  while (tetsBefore[copied] == InvalidIndex)
+    ++copied;
+  const Index* w = mesh.Triangle(copied);
+  mesh.AddTriangle(w[0], w[2], w[1], -1);
   const Index alone = mesh.AddPoint({ 5.0, 5.0, 5.0 }); // in no tet
   mesh.AddTriangle(v[0], v[1], alone, 0);                // so on no face
   PartitionResult r;
   ASSERT_TRUE(PartitionTets(mesh, UnitWork(mesh), 6, PartitionMethod::BFSRestart, r));
   std::vector<int> part = r.part;
   for (Index t = 5; t < mesh.TetCapacity(); t += 13)
-    if (mesh.IsTetAlive(t) && t != interior)
+    if (mesh.IsTetAlive(t) && t != interior && t != tetsBefore[copied])
       part[t] = -1;
   ASSERT_GE(part[interior], 0);
+  ASSERT_GE(part[tetsBefore[copied]], 0);
 
   const PartSummary summary = SummarizeParts(mesh, part, 6);
   EXPECT_EQ(summary.interfaceFaces, CountInterfaceFaces(mesh, part, 6));
@@ -774,7 +806,10 @@ TEST(Partition, SummaryIsTheCountsAndTheTrianglesTets)
   EXPECT_EQ(summary.trianglePart, expected);
   EXPECT_EQ(tetOf[mesh.TriangleCapacity() - 3], interior);
   EXPECT_EQ(summary.trianglePart[mesh.TriangleCapacity() - 3], part[interior]);
-  EXPECT_EQ(summary.trianglePart[mesh.TriangleCapacity() - 2], summary.trianglePart[0]);
+  EXPECT_NE(tetOf[mesh.TriangleCapacity() - 2], InvalidIndex);
+  EXPECT_EQ(tetOf[mesh.TriangleCapacity() - 2], tetOf[copied]);
+  EXPECT_EQ(summary.trianglePart[mesh.TriangleCapacity() - 2], part[tetOf[copied]]);
+  EXPECT_EQ(summary.trianglePart[copied], part[tetOf[copied]]);
   EXPECT_EQ(summary.trianglePart[mesh.TriangleCapacity() - 1], -1);
   EXPECT_THROW(SummarizeParts(mesh, std::vector<int>(mesh.TetCapacity(), 6), 6),
     std::invalid_argument);
