@@ -391,30 +391,29 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
 
 vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Summarize(
   const TetMesh& mesh, int numberOfParts, const std::vector<int>& part,
-  vtkMultiProcessController* controller)
+  const std::vector<long long>& components, vtkMultiProcessController* controller)
 {
   vtkParaAdaptStepTimer timer("ComponentCorrection");
   Result result;
   paraadapt::PartSummary summary = paraadapt::SummarizeParts(mesh, part, numberOfParts);
-  std::vector<long long> interface(summary.interfaceFaces.begin(), summary.interfaceFaces.end()),
-    tets(summary.tets.begin(), summary.tets.end());
+  // The faces and the kernel's component counts, in one reduction.
+  std::vector<long long> counts(summary.interfaceFaces.begin(), summary.interfaceFaces.end());
+  counts.resize(2 * static_cast<std::size_t>(numberOfParts), 0);
+  for (int p = 0; p < numberOfParts && p < static_cast<int>(components.size()); ++p)
+  {
+    counts[numberOfParts + p] = components[p];
+  }
   result.trianglePart.swap(summary.trianglePart);
   if (controller && controller->GetNumberOfProcesses() > 1)
   {
-    std::vector<long long> sums(numberOfParts);
-    controller->AllReduce(interface.data(), sums.data(), numberOfParts, vtkCommunicator::SUM_OP);
-    interface.swap(sums);
-    controller->AllReduce(tets.data(), sums.data(), numberOfParts, vtkCommunicator::SUM_OP);
-    tets.swap(sums);
+    std::vector<long long> sums(counts.size());
+    controller->AllReduce(counts.data(), sums.data(), counts.size(), vtkCommunicator::SUM_OP);
+    counts.swap(sums);
   }
-  result.interfaceFaces = interface;
-  // Connected parts: one component each, before as after.
-  result.componentsBefore.resize(numberOfParts);
-  for (int p = 0; p < numberOfParts; ++p)
-  {
-    result.componentsBefore[p] = tets[p] > 0 ? 1 : 0;
-  }
-  result.componentsAfter = result.componentsBefore;
+  result.interfaceFaces.assign(counts.begin(), counts.begin() + numberOfParts);
+  // The correction is the kernel's: before and after it are its counts.
+  result.componentsAfter.assign(counts.begin() + numberOfParts, counts.end());
+  result.componentsBefore = result.componentsAfter;
   timer.Mark("summary of a gathered level");
   return result;
 }

@@ -118,11 +118,12 @@ std::vector<paraadapt::OrderKey> HilbertOrderKeys(
 
 /// BFS orders on each rank's piece: parts shared out by work (largest remainder).
 bool PartitionPieceByFront(const TetMesh& mesh, const std::vector<double>& work, int parts,
-  paraadapt::PartitionMethod method, const Collective& all, std::vector<int>& part, bool& connected,
-  std::vector<long long>& componentsBefore, std::string& error)
+  paraadapt::PartitionMethod method, const Collective& all, std::vector<int>& part,
+  std::vector<long long>& componentsBefore, std::vector<long long>& componentsAfter,
+  std::string& error)
 {
   componentsBefore.assign(parts, 0);
-  connected = true;
+  componentsAfter.assign(parts, 0);
   const int rank = all.controller ? all.controller->GetLocalProcessId() : 0;
   // Each rank's work and tets: its share of the parts follows its work, but
   // a rank holding tets gets at least one part and never more parts than
@@ -195,10 +196,9 @@ bool PartitionPieceByFront(const TetMesh& mesh, const std::vector<double>& work,
   for (std::size_t k = 0; k < result.componentsBefore.size() && first + k < componentsBefore.size(); ++k)
   {
     componentsBefore[first + k] = result.componentsBefore[k];
+    // The balancing after the correction keeps each part's components.
+    componentsAfter[first + k] = result.componentsAfter[k];
   }
-  // The balancing after the correction keeps each part's components.
-  connected = std::all_of(
-    result.componentsAfter.begin(), result.componentsAfter.end(), [](int c) { return c <= 1; });
   return true;
 }
 
@@ -296,7 +296,7 @@ int vtkMeshPartitionFilter::RequestData(
   timer.Mark("work");
   std::vector<int> part;
   std::vector<long long> frontBefore; // BFS methods: per part, components of the cut
-  bool connected = false; // every part of this piece is connected already
+  std::vector<long long> frontAfter;  // and after the kernel's correction (on this rank)
   if (this->Method == HILBERT)
   {
     std::vector<paraadapt::OrderKey> keys = HilbertOrderKeys(mesh, tetIds, all);
@@ -314,7 +314,7 @@ int vtkMeshPartitionFilter::RequestData(
     const auto method = this->Method == BFS ? paraadapt::PartitionMethod::BFS
       : this->Method == BFS_RESTART_HILBERT ? paraadapt::PartitionMethod::BFSRestartHilbert
                                             : paraadapt::PartitionMethod::BFSRestart;
-    PartitionPieceByFront(mesh, work, parts, method, all, part, connected, frontBefore, error);
+    PartitionPieceByFront(mesh, work, parts, method, all, part, frontBefore, frontAfter, error);
   }
   if (all.Any(!error.empty()))
   {
@@ -325,13 +325,17 @@ int vtkMeshPartitionFilter::RequestData(
   timer.Mark("cut");
   this->UpdateProgress(0.6);
   // A gathered level (one rank holds every tet, and no other rank a
-  // triangle) whose parts the kernel has corrected: nothing to merge.
+  // triangle) whose parts the kernel has corrected (a BFS method): the
+  // correction is done. A part may still have several components there (a
+  // piece of the mesh that touches no other part), but correcting again
+  // could only move a whole primary, unbalanced, where the kernel chose not
+  // to; the loop (LevelAdapt) corrects its gathered levels once too.
   const bool holder = mesh.NumberOfTets() > 0;
   const bool trianglesOnly = !holder && mesh.NumberOfTriangles() > 0;
   const int holders = all.Reduce<int>(holder ? 1 : 0, vtkCommunicator::SUM_OP);
-  const bool gathered = holders == 1 && !all.Any(trianglesOnly) && !all.Any(holder && !connected);
+  const bool gathered = this->Method != HILBERT && holders == 1 && !all.Any(trianglesOnly);
   const auto corrected = gathered
-    ? vtkDistributedComponentCorrection::Summarize(mesh, parts, part, this->Controller)
+    ? vtkDistributedComponentCorrection::Summarize(mesh, parts, part, frontAfter, this->Controller)
     : vtkDistributedComponentCorrection::Correct(
         mesh, tetIds, quantized, parts, part, this->Controller);
   timer.Mark("correction");

@@ -42,6 +42,41 @@ def tets_and_constrained(datasets):
     return tets, constrained, sorted(ids)
 
 
+def components_per_part(datasets, parts):
+    """Face-connected components of each part's tets, counted from the cells
+    (union-find over the tets' sorted point-id triples)."""
+    parent, part_of, owner = [], [], {}
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+    for d in datasets:
+        p = d.GetCellData().GetArray("partition")
+        g = d.GetPointData().GetGlobalIds()
+        for i in range(d.GetNumberOfCells()):
+            if d.GetCellType(i) != 10:
+                continue
+            ids = d.GetCell(i).GetPointIds()
+            v = [int(g.GetValue(ids.GetId(k))) for k in range(4)]
+            t = len(parent)
+            parent.append(t)
+            part_of.append(int(p.GetValue(i)))
+            for f in range(4):
+                key = tuple(sorted(v[:f] + v[f + 1:]))
+                other = owner.pop(key, None)
+                if other is None:
+                    owner[key] = t
+                elif part_of[other] == part_of[t]:
+                    parent[find(other)] = find(t)
+    counts = [0] * parts
+    for t in range(len(parent)):
+        if find(t) == t:
+            counts[part_of[t]] += 1
+    return counts
+
+
 def check_valid(port, what):
     conformity = MetricConformity(Input=port, Metric=["POINTS", "metric"])
     conformity.PrintReport = 0
@@ -81,6 +116,17 @@ for k in (1, 2, 3):
     if it == 0:
         break
     level = MeshPartition(Input=interface, Method="BFSRestart", NumberOfParts=8, Work=["CELLS", "None"])
+    # A gathered level is corrected by the kernel alone: the components it
+    # reports are those of its parts, also where a part keeps several (a
+    # piece of the interface that touches no other part).
+    level.UpdatePipeline()
+    got = pieces(OutputPort(level, 0))
+    a = got[0].GetFieldData().GetArray("components_after")
+    reported = [int(a.GetValue(i)) for i in range(a.GetNumberOfTuples())]
+    counted = components_per_part(got, 8)
+    print("level %d partition: components per part %s (counted from the cells %s)" % (k + 1, reported, counted))
+    if reported != counted:
+        failures.append("level %d: components_after %s, counted %s" % (k + 1, reported, counted))
 
 if len(sizes) > 1 and not all(b < a for a, b in zip(sizes, sizes[1:])):
     failures.append("the interface does not shrink level by level: %s" % sizes)
