@@ -63,6 +63,18 @@ std::vector<double> UnitWork(const TetMesh& mesh)
   return std::vector<double>(mesh.TetCapacity(), 1.0);
 }
 
+/// The interface mesh (level 2) of PreparedCube(n) cut into `parts` by
+/// Hilbert: thin sheets whose breadth-first fronts leave stray pieces.
+TetMesh InterfaceOfCube(int n, int parts)
+{
+  const TetMesh cube = PreparedCube(n);
+  PartitionResult level1;
+  EXPECT_TRUE(PartitionTets(cube, UnitWork(cube), parts, PartitionMethod::Hilbert, level1));
+  TetMesh interfaceMesh, completed;
+  SplitByInterface(cube, level1.part, interfaceMesh, completed);
+  return interfaceMesh;
+}
+
 double Imbalance(const std::vector<double>& partWork)
 {
   const double total = std::accumulate(partWork.begin(), partWork.end(), 0.0);
@@ -654,12 +666,7 @@ TEST(Partition, LabelComponentsMatchesBreadthFirstWalks)
 // behind, so the same check fails for it on an interface mesh.
 TEST(Partition, RestartAtTheFirstFreeTetLeavesNoneBehind)
 {
-  TetMesh mesh = PreparedCube(20);
-  PartitionResult r;
-  ASSERT_TRUE(
-    PartitionTets(mesh, std::vector<double>(mesh.TetCapacity(), 1.0), 16, PartitionMethod::Hilbert, r));
-  TetMesh interfaceMesh, completed;
-  SplitByInterface(mesh, r.part, interfaceMesh, completed);
+  const TetMesh interfaceMesh = InterfaceOfCube(20, 16);
   const std::vector<double> work(interfaceMesh.TetCapacity(), 1.0);
   const auto leftBehind = [&](PartitionMethod method) {
     PartitionResult cut;
@@ -689,11 +696,7 @@ TEST(Partition, RestartAtTheFirstFreeTetLeavesNoneBehind)
 // way: that case is only checked for validity.
 TEST(Partition, CorrectionOfListedComponentsIsTheLabellingOne)
 {
-  TetMesh mesh = PreparedCube(20);
-  PartitionResult level1;
-  ASSERT_TRUE(PartitionTets(mesh, UnitWork(mesh), 16, PartitionMethod::Hilbert, level1));
-  TetMesh interfaceMesh, completed;
-  SplitByInterface(mesh, level1.part, interfaceMesh, completed);
+  const TetMesh interfaceMesh = InterfaceOfCube(20, 16);
   TetMesh holed = interfaceMesh;
   for (Index t = 7; t < holed.TetCapacity(); t += 97)
     holed.RemoveTet(t);
@@ -718,7 +721,8 @@ TEST(Partition, CorrectionOfListedComponentsIsTheLabellingOne)
   const std::vector<double> ones = UnitWork(interfaceMesh);
   const std::vector<double>* works[] = { &ones, &uneven, &fractional };
   const char* workNames[] = { "unit work", "uneven work", "fractional work" };
-  for (const TetMesh* m : { &interfaceMesh, &holed, &shuffled })
+  const TetMesh* meshes[] = { &interfaceMesh, &holed, &shuffled };
+  for (const TetMesh* m : meshes)
   {
     for (int k = 0; k < 3; ++k)
     {
@@ -758,11 +762,7 @@ TEST(Partition, CorrectionOfListedComponentsIsTheLabellingOne)
 // face, a duplicated triangle and a triangle that no tet bounds.
 TEST(Partition, SummaryIsTheCountsAndTheTrianglesTets)
 {
-  TetMesh cube = PreparedCube(10);
-  PartitionResult level1;
-  ASSERT_TRUE(PartitionTets(cube, UnitWork(cube), 8, PartitionMethod::Hilbert, level1));
-  TetMesh mesh, completed;
-  SplitByInterface(cube, level1.part, mesh, completed);
+  TetMesh mesh = InterfaceOfCube(10, 8);
   ASSERT_GT(mesh.NumberOfTriangles(), 100);
   for (Index t = 3; t < mesh.TetCapacity(); t += 41)
     mesh.RemoveTet(t);
