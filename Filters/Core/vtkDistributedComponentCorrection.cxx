@@ -391,17 +391,19 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Cor
 
 vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Summarize(
   const TetMesh& mesh, int numberOfParts, const std::vector<int>& part,
-  const std::vector<long long>& components, vtkMultiProcessController* controller)
+  const std::vector<long long>& before, const std::vector<long long>& after,
+  vtkMultiProcessController* controller)
 {
   vtkParaAdaptStepTimer timer("ComponentCorrection");
   Result result;
   paraadapt::PartSummary summary = paraadapt::SummarizeParts(mesh, part, numberOfParts);
   // The faces and the kernel's component counts, in one reduction.
   std::vector<long long> counts(summary.interfaceFaces.begin(), summary.interfaceFaces.end());
-  counts.resize(2 * static_cast<std::size_t>(numberOfParts), 0);
-  for (int p = 0; p < numberOfParts && p < static_cast<int>(components.size()); ++p)
+  counts.resize(3 * static_cast<std::size_t>(numberOfParts), 0);
+  for (int p = 0; p < numberOfParts; ++p)
   {
-    counts[numberOfParts + p] = components[p];
+    counts[numberOfParts + p] = p < static_cast<int>(before.size()) ? before[p] : 0;
+    counts[2 * numberOfParts + p] = p < static_cast<int>(after.size()) ? after[p] : 0;
   }
   result.trianglePart.swap(summary.trianglePart);
   if (controller && controller->GetNumberOfProcesses() > 1)
@@ -411,9 +413,9 @@ vtkDistributedComponentCorrection::Result vtkDistributedComponentCorrection::Sum
     counts.swap(sums);
   }
   result.interfaceFaces.assign(counts.begin(), counts.begin() + numberOfParts);
-  // The correction is the kernel's: before and after it are its counts.
-  result.componentsAfter.assign(counts.begin() + numberOfParts, counts.end());
-  result.componentsBefore = result.componentsAfter;
+  // The correction was the kernel's: the counts around it are its own.
+  result.componentsBefore.assign(counts.begin() + numberOfParts, counts.begin() + 2 * numberOfParts);
+  result.componentsAfter.assign(counts.begin() + 2 * numberOfParts, counts.end());
   timer.Mark("summary of a gathered level");
   return result;
 }

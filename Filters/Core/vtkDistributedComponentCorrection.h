@@ -49,14 +49,14 @@ public:
    * (a gathered level) and PartitionTets corrected its parts. Counts the
    * interface faces and gives each triangle the part of its tet, without
    * labelling components or gathering their graph (Documentation/Benchmarks.md:
-   * 70 of the 200 ms of a 2.3 M-tet level 2 on 2 ranks). `components` (per
-   * part, what the kernel's correction left; zeros on a rank without tets)
-   * are summed over the ranks into componentsBefore and componentsAfter.
-   * Collective.
+   * 70 of the 200 ms of a 2.3 M-tet level 2 on 2 ranks). `before` and
+   * `after` (per part, the components of the kernel's cut and what its
+   * correction left; zeros on a rank without tets) are summed over the ranks
+   * into componentsBefore and componentsAfter. Collective.
    */
   static Result Summarize(const paraadapt::TetMesh& mesh, int numberOfParts,
-    const std::vector<int>& part, const std::vector<long long>& components,
-    vtkMultiProcessController* controller);
+    const std::vector<int>& part, const std::vector<long long>& before,
+    const std::vector<long long>& after, vtkMultiProcessController* controller);
 };
 
 #endif

@@ -335,7 +335,8 @@ int vtkMeshPartitionFilter::RequestData(
   const int holders = all.Reduce<int>(holder ? 1 : 0, vtkCommunicator::SUM_OP);
   const bool gathered = this->Method != HILBERT && holders == 1 && !all.Any(trianglesOnly);
   const auto corrected = gathered
-    ? vtkDistributedComponentCorrection::Summarize(mesh, parts, part, frontAfter, this->Controller)
+    ? vtkDistributedComponentCorrection::Summarize(
+        mesh, parts, part, frontBefore, frontAfter, this->Controller)
     : vtkDistributedComponentCorrection::Correct(
         mesh, tetIds, quantized, parts, part, this->Controller);
   timer.Mark("correction");

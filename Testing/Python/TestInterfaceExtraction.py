@@ -118,10 +118,15 @@ for k in (1, 2, 3):
     level = MeshPartition(Input=interface, Method="BFSRestart", NumberOfParts=8, Work=["CELLS", "None"])
     # A gathered level is corrected by the kernel alone: the components it
     # reports are those of its parts, also where a part keeps several (a
-    # piece of the interface that touches no other part).
+    # piece of the interface that touches no other part; levels 3 and 4
+    # here). The distributed correction would count them right too: this
+    # checks the counts, not which path made them.
     level.UpdatePipeline()
     got = pieces(OutputPort(level, 0))
     a = got[0].GetFieldData().GetArray("components_after")
+    if a is None:
+        failures.append("level %d partition: no components_after" % (k + 1))
+        break
     reported = [int(a.GetValue(i)) for i in range(a.GetNumberOfTuples())]
     counted = components_per_part(got, 8)
     print("level %d partition: components per part %s (counted from the cells %s)" % (k + 1, reported, counted))
