@@ -1,5 +1,7 @@
 #include "Hilbert.h"
 
+#include "HugePages.h"
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -299,7 +301,9 @@ std::vector<Index> TetsByMinVertex(const TetMesh& mesh)
     const Index* v = mesh.Tet(t);
     return std::min({ v[0], v[1], v[2], v[3] });
   };
-  std::vector<Index> offsets(static_cast<std::size_t>(np) + 1, 0);
+  std::vector<Index> offsets;
+  ReserveHuge(offsets, static_cast<std::size_t>(np) + 1);
+  offsets.assign(static_cast<std::size_t>(np) + 1, 0);
   for (Index t = 0; t < nt; ++t)
   {
     if (mesh.IsTetAlive(t))
@@ -307,7 +311,9 @@ std::vector<Index> TetsByMinVertex(const TetMesh& mesh)
   }
   for (Index p = 0; p < np; ++p)
     offsets[p + 1] += offsets[p];
-  std::vector<Index> order(offsets[np]);
+  std::vector<Index> order;
+  ReserveHuge(order, offsets[np]);
+  order.resize(offsets[np]);
   for (Index t = 0; t < nt; ++t) // increasing t: the sort is stable
   {
     if (mesh.IsTetAlive(t))

@@ -3,6 +3,7 @@
 #include "Hilbert.h"
 
 #include "ConnectedComponents.h"
+#include "HugePages.h"
 #include "PartitionBalance.h"
 #include "TriangleBuckets.h"
 
@@ -298,6 +299,7 @@ bool Cut(const TetMesh& mesh, const std::vector<double>& work, int numberOfParts
     order = TetsByMinVertex(mesh);
   if (method == PartitionMethod::Hilbert && sorted)
   {
+    ReserveHuge(part, nt);
     part.resize(nt); // every slot is written
     if (live < nt)
       for (Index t = 0; t < nt; ++t)
@@ -308,12 +310,14 @@ bool Cut(const TetMesh& mesh, const std::vector<double>& work, int numberOfParts
   }
   else if (method == PartitionMethod::Hilbert)
   {
+    ReserveHuge(part, nt);
     part.assign(nt, -1);
     for (const Index t : order)
       part[t] = state.Take(t, w(t));
   }
   else
   {
+    ReserveHuge(part, nt);
     part.assign(nt, -1);
     const bool sweep = method == PartitionMethod::BFSRestartHilbert;
     const bool restart = sweep || method == PartitionMethod::BFSRestart;

@@ -1,5 +1,7 @@
 #include "PartitionBalance.h"
 
+#include "HugePages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -494,6 +496,7 @@ bool Balancer::Detach(Index t, int p, double room, double& work)
   constexpr std::size_t DetachTets = 64;
   if (this->Stamp.empty() || this->Stamps > std::numeric_limits<int>::max() - 8)
   {
+    ReserveHuge(this->Stamp, this->Mesh.TetCapacity());
     this->Stamp.assign(this->Mesh.TetCapacity(), 0);
     this->Stamps = 0;
   }
