@@ -1,5 +1,7 @@
 #include "Interface.h"
 
+#include "HugePages.h"
+
 #include <algorithm>
 #include <array>
 #include <stdexcept>
@@ -23,6 +25,7 @@ void MapKeptPoints(const TetMesh& mesh, const std::vector<char>& keep, std::vect
   std::vector<Index>& keptPoints)
 {
   const Index np = mesh.NumberOfPoints();
+  ReserveHuge(newId, np);
   newId.assign(np, InvalidIndex);
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
   {
@@ -160,8 +163,13 @@ TetMesh ExtractListed(const TetMesh& mesh, const std::vector<Index>& oldTets, Is
   const Index count = static_cast<Index>(keptPoints.size());
   const bool metric = mesh.HasMetric();
   const bool globalIds = mesh.pointGlobalIds.size() == std::size_t(mesh.NumberOfPoints());
+  // Huge pages for the large arrays: they are written once, in full.
+  ReserveHuge(out.coords, 3 * std::size_t(count));
   out.coords.resize(3 * std::size_t(count));
+  if (metric)
+    ReserveHuge(out.metric, 6 * std::size_t(count));
   out.metric.resize(metric ? 6 * std::size_t(count) : 0);
+  ReserveHuge(out.pointGlobalIds, count);
   out.pointGlobalIds.resize(count);
   for (Index q = 0; q < count; ++q)
   {
@@ -174,7 +182,9 @@ TetMesh ExtractListed(const TetMesh& mesh, const std::vector<Index>& oldTets, Is
     out.pointGlobalIds[q] = globalIds ? mesh.pointGlobalIds[p] : GlobalId(p);
   }
   // Tets written in place (AddTet grows the arrays one tet at a time).
+  ReserveHuge(out.tetVertices, 4 * oldTets.size());
   out.tetVertices.resize(4 * oldTets.size());
+  ReserveHuge(out.tetRefs, oldTets.size());
   out.tetRefs.resize(oldTets.size());
   for (std::size_t i = 0; i < oldTets.size(); ++i)
   {
@@ -205,6 +215,7 @@ TetMesh ExtractListed(const TetMesh& mesh, const std::vector<Index>& oldTets, Is
   // faces cost as much as the rest of the extraction.)
   for (Index i = 0; i < Index(oldTets.size()); ++i)
     newTet[oldTets[i]] = i;
+  ReserveHuge(out.tetNeighbors, out.tetVertices.size());
   out.tetNeighbors.assign(out.tetVertices.size(), InvalidIndex);
   for (Index i = 0; i < Index(oldTets.size()); ++i)
     for (int f = 0; f < 4; ++f)
@@ -228,6 +239,7 @@ TetMesh ExtractTets(const TetMesh& mesh, const std::vector<char>& keep,
   std::vector<Index> newId, keptPoints;
   MapKeptPoints(mesh, keep, newId, keptPoints);
   std::vector<Index> oldTet;
+  ReserveHuge(oldTet, nt);
   for (Index t = 0; t < nt; ++t)
     if (mesh.IsTetAlive(t) && keep[t])
       oldTet.push_back(t);
@@ -240,7 +252,9 @@ TetMesh ExtractTets(const TetMesh& mesh, const std::vector<char>& keep,
     if (newId[v[0]] != InvalidIndex && newId[v[1]] != InvalidIndex && newId[v[2]] != InvalidIndex)
       candidates.push_back(s);
   }
-  std::vector<Index> newTet(std::size_t(nt), InvalidIndex);
+  std::vector<Index> newTet;
+  ReserveHuge(newTet, std::size_t(nt));
+  newTet.assign(std::size_t(nt), InvalidIndex);
   TetMesh out = ExtractListed(mesh, oldTet, [&keep](Index n) { return keep[n] != 0; }, keptPoints,
     newId, candidates, constrainedRef, cutFaces, newTet);
   if (oldTetOfNew)
