@@ -233,10 +233,10 @@ vtkSmartPointer<vtkUnstructuredGrid> ToGrid(
   const vtkIdType nt = side.NumberOfTets(), nc = grid->GetNumberOfCells();
   vtkNew<vtkIntArray> constrained;
   constrained->SetName("constrained");
-  constrained->SetNumberOfTuples(nc);
+  vtkParaAdaptMeshConverter::SizeForFilling(constrained, nc);
   vtkNew<vtkIdTypeArray> cellIds;
   cellIds->SetName("GlobalCellIds");
-  cellIds->SetNumberOfTuples(nc);
+  vtkParaAdaptMeshConverter::SizeForFilling(cellIds, nc);
   vtkDataArray* refs = grid->GetCellData()->GetArray(vtkParaAdaptMeshConverter::RefArrayName());
   for (vtkIdType cell = 0; cell < nc; ++cell)
   {

@@ -411,6 +411,16 @@ std::vector<long long> vtkParaAdaptMeshConverter::GlobalIdsOfTets(
   return tetIds;
 }
 
+void vtkParaAdaptMeshConverter::SizeForFilling(vtkDataArray* array, vtkIdType tuples)
+{
+  array->SetNumberOfTuples(tuples);
+  if (tuples > 0)
+  {
+    paraadapt::AdviseHugePages(array->GetVoidPointer(0),
+      static_cast<size_t>(tuples) * array->GetNumberOfComponents() * array->GetDataTypeSize());
+  }
+}
+
 void vtkParaAdaptMeshConverter::FromTetMesh(const TetMesh& mesh, vtkUnstructuredGrid* output)
 {
   output->Initialize();
@@ -418,7 +428,7 @@ void vtkParaAdaptMeshConverter::FromTetMesh(const TetMesh& mesh, vtkUnstructured
   points->SetDataTypeToDouble();
   vtkNew<vtkDoubleArray> coords;
   coords->SetNumberOfComponents(3);
-  coords->SetNumberOfTuples(mesh.NumberOfPoints());
+  SizeForFilling(coords, mesh.NumberOfPoints());
   std::copy(mesh.coords.begin(), mesh.coords.end(), coords->GetPointer(0));
   points->SetData(coords);
   output->SetPoints(points);
@@ -430,10 +440,10 @@ void vtkParaAdaptMeshConverter::FromTetMesh(const TetMesh& mesh, vtkUnstructured
   vtkNew<vtkUnsignedCharArray> types;
   vtkNew<vtkIntArray> refs;
   refs->SetName(RefArrayName());
-  offsets->SetNumberOfTuples(nt + ns + 1);
-  connectivity->SetNumberOfTuples(4 * nt + 3 * ns);
-  types->SetNumberOfTuples(nt + ns);
-  refs->SetNumberOfTuples(nt + ns);
+  SizeForFilling(offsets, nt + ns + 1);
+  SizeForFilling(connectivity, 4 * nt + 3 * ns);
+  SizeForFilling(types, nt + ns);
+  SizeForFilling(refs, nt + ns);
   vtkIdType cell = 0;
   vtkIdType at = 0;
   for (Index t = 0; t < mesh.TetCapacity(); ++t)
@@ -475,7 +485,7 @@ void vtkParaAdaptMeshConverter::FromTetMesh(const TetMesh& mesh, vtkUnstructured
     vtkNew<vtkDoubleArray> metric;
     metric->SetName(MetricArrayName());
     metric->SetNumberOfComponents(6);
-    metric->SetNumberOfTuples(mesh.NumberOfPoints());
+    SizeForFilling(metric, mesh.NumberOfPoints());
     std::copy(mesh.metric.begin(), mesh.metric.end(), metric->GetPointer(0));
     output->GetPointData()->SetTensors(metric);
   }
@@ -483,7 +493,7 @@ void vtkParaAdaptMeshConverter::FromTetMesh(const TetMesh& mesh, vtkUnstructured
   {
     vtkNew<vtkIdTypeArray> ids;
     ids->SetName("GlobalPointIds");
-    ids->SetNumberOfTuples(mesh.NumberOfPoints());
+    SizeForFilling(ids, mesh.NumberOfPoints());
     for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
     {
       ids->SetValue(p, mesh.pointGlobalIds[p]);

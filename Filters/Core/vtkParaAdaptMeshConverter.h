@@ -95,6 +95,11 @@ public:
    * `metric` when the mesh has one, and point global ids when it has them.
    */
   static void FromTetMesh(const paraadapt::TetMesh& mesh, vtkUnstructuredGrid* output);
+
+  /// Sizes `array` to `tuples` and asks for huge pages on its memory before
+  /// anything is written to it (Filters/Kernel/HugePages.h): a large output
+  /// array is otherwise faulted in 4 KB at a time as it is filled.
+  static void SizeForFilling(vtkDataArray* array, vtkIdType tuples);
 };
 
 #endif
