@@ -437,7 +437,6 @@ PartSummary SummarizeParts(const TetMesh& mesh, const std::vector<int>& part, in
     throw std::invalid_argument("SummarizeParts: one part per tet slot expected");
   PartSummary summary;
   summary.interfaceFaces.assign(std::max(numberOfParts, 0), 0);
-  summary.tets.assign(summary.interfaceFaces.size(), 0);
   summary.trianglePart.assign(mesh.TriangleCapacity(), -1);
   const TriangleBuckets known(mesh);
   std::vector<char> found(mesh.TriangleCapacity(), 0);
@@ -468,8 +467,6 @@ PartSummary SummarizeParts(const TetMesh& mesh, const std::vector<int>& part, in
     if (p >= numberOfParts)
       throw std::invalid_argument("SummarizeParts: part of tet " + std::to_string(t) +
         " is not below the number of parts");
-    if (p >= 0)
-      ++summary.tets[p];
     for (int f = 0; f < 4; ++f)
     {
       const Index n = neighbours[4 * std::size_t(t) + f];

@@ -113,14 +113,12 @@ std::vector<std::int64_t> CountInterfaceFaces(
 struct PartSummary
 {
   std::vector<std::int64_t> interfaceFaces; // per part, as CountInterfaceFaces
-  std::vector<std::int64_t> tets;           // per part, its live tets
   std::vector<int> trianglePart; // per triangle slot: part of its TetOfEachTriangle tet, or -1
 };
 
-/// CountInterfaceFaces, the tets of each part and the part of every
-/// triangle, in one pass over the tets (a second one only for triangles on
-/// interior faces). Needs adjacency. Throws std::invalid_argument as
-/// CountInterfaceFaces does.
+/// CountInterfaceFaces and the part of every triangle, in one pass over the
+/// tets (a second one only for triangles on interior faces). Needs
+/// adjacency. Throws std::invalid_argument as CountInterfaceFaces does.
 PartSummary SummarizeParts(const TetMesh& mesh, const std::vector<int>& part, int numberOfParts);
 } // namespace paraadapt
 

@@ -755,10 +755,9 @@ TEST(Partition, CorrectionOfListedComponentsIsTheLabellingOne)
   }
 }
 
-// SummarizeParts is CountInterfaceFaces, a count of each part's tets and
-// the part of every triangle's TetOfEachTriangle tet, in one pass: checked
-// against those on an interface mesh (constrained triangles on its
-// boundary), with holes, tets outside every part, a triangle on an interior
+// SummarizeParts is CountInterfaceFaces and the part of every triangle's
+// TetOfEachTriangle tet, in one pass: checked against those on an interface
+// mesh (constrained triangles on its boundary), with holes, tets outside every part, a triangle on an interior
 // face, a duplicated triangle and a triangle that no tet bounds.
 TEST(Partition, SummaryIsTheCountsAndTheTrianglesTets)
 {
@@ -793,11 +792,6 @@ TEST(Partition, SummaryIsTheCountsAndTheTrianglesTets)
 
   const PartSummary summary = SummarizeParts(mesh, part, 6);
   EXPECT_EQ(summary.interfaceFaces, CountInterfaceFaces(mesh, part, 6));
-  std::vector<std::int64_t> tets(6, 0);
-  for (Index t = 0; t < mesh.TetCapacity(); ++t)
-    if (mesh.IsTetAlive(t) && part[t] >= 0)
-      ++tets[part[t]];
-  EXPECT_EQ(summary.tets, tets);
   const std::vector<Index> tetOf = mesh.TetOfEachTriangle();
   std::vector<int> expected(mesh.TriangleCapacity(), -1);
   for (Index s = 0; s < mesh.TriangleCapacity(); ++s)
