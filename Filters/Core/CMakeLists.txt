@@ -10,6 +10,7 @@ set(classes
   vtkMetricWorkFilter
   vtkParaAdaptExchange
   vtkParaAdaptMeshConverter
+  vtkParaAdaptSeams
   vtkParallelAdaptFilter
   vtkSolutionMetricFilter)
 

@@ -6,6 +6,7 @@
 #include "TetMesh.h"
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
+#include "vtkParaAdaptSeams.h"
 
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
@@ -105,6 +106,11 @@ int vtkCavityRemeshFilter::RequestData(
   }
   vtkSmartPointer<vtkUnstructuredGrid> source =
     vtkParaAdaptExchange::WithGlobalIds(owned, false, this->Controller);
+  // Pieces appended on this rank are one mesh: their seams are not surfaces.
+  std::string seamError;
+  source = vtkParaAdaptSeams::MergeRepeatedPoints(source, seamError);
+  if (!seamError.empty())
+    vtkErrorMacro(<< seamError);
   vtkUnstructuredGrid* input = source;
   paraadapt::TetMesh mesh;
   paraadapt::RemeshResult result;
@@ -113,7 +119,8 @@ int vtkCavityRemeshFilter::RequestData(
   const bool empty = input->GetNumberOfCells() == 0;
   std::vector<int> partOfCell;
   std::vector<std::string> partReport;
-  bool ok = empty || this->AdaptPiece(input, ranks, mesh, result, partOfCell, partReport);
+  bool ok = seamError.empty() &&
+    (empty || this->AdaptPiece(input, ranks, mesh, result, partOfCell, partReport));
   if (ranks > 1)
   {
     // Every rank learns whether one failed, so none waits for it below.

@@ -5,6 +5,7 @@
 #include "TetMesh.h"
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
+#include "vtkParaAdaptSeams.h"
 #include "vtkParaAdaptStepTimer.h"
 
 #include <vtkAOSDataArrayTemplate.h>
@@ -321,16 +322,17 @@ int vtkInterfaceExtractionFilter::RequestData(
 
   vtkSmartPointer<vtkUnstructuredGrid> source = Exchange::WithGlobalIds(input, true, c);
   timer.Mark("global ids");
+  std::string error;
+  source = vtkParaAdaptSeams::MergeRepeatedPoints(source, error);
   vtkDataArray* partition = this->GetInputArrayToProcess(0, source);
   TetMesh mesh;
-  std::string error;
   std::vector<long long> cellOfTet;
   vtkParaAdaptMeshConverter::Options options;
   options.deriveBoundaryTriangles = false;
   vtkDataArray* metric =
     source->GetPointData()->GetArray(vtkParaAdaptMeshConverter::MetricArrayName());
   const std::string named = vtkParaAdaptMeshConverter::SelectedArrayName(this, 0);
-  if (!partition && source->GetNumberOfCells() > 0)
+  if (error.empty() && !partition && source->GetNumberOfCells() > 0)
   {
     error = "no partition cell array" +
       (named.empty() || named == "None" ? std::string() : " '" + named + "'") +

@@ -7,6 +7,7 @@
 #include "vtkDistributedComponentCorrection.h"
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
+#include "vtkParaAdaptSeams.h"
 #include "vtkParaAdaptStepTimer.h"
 
 #include <vtkCellData.h>
@@ -245,8 +246,10 @@ int vtkMeshPartitionFilter::RequestData(
   options.deriveBoundaryTriangles = false;
   std::vector<double> work;
   std::vector<long long> tetIds;
-  if (vtkParaAdaptMeshConverter::ToTetMesh(
-        source, nullptr, options, mesh, error, &cellOfTet, &cellOfTriangle))
+  source = vtkParaAdaptSeams::MergeRepeatedPoints(source, error);
+  if (error.empty() &&
+    vtkParaAdaptMeshConverter::ToTetMesh(
+      source, nullptr, options, mesh, error, &cellOfTet, &cellOfTriangle))
   {
     vtkDataArray* workArray = this->GetInputArrayToProcess(0, source);
     // A name other than the default that the input does not have is a

@@ -5,6 +5,7 @@
 #include "TetMesh.h"
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
+#include "vtkParaAdaptSeams.h"
 
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
@@ -256,16 +257,22 @@ int vtkMetricConformityFilter::RequestData(
 
   // Pieces are matched by point global ids: make them if some rank lacks them.
   vtkSmartPointer<vtkUnstructuredGrid> source = Exchange::WithGlobalIds(input, false, controller);
+  // Pieces appended on this rank are one mesh: their seams are not boundaries.
+  std::string error;
+  source = vtkParaAdaptSeams::MergeRepeatedPoints(source, error);
 
   vtkDataArray* metric = this->GetInputArrayToProcess(0, source);
-  std::string error;
   paraadapt::TetMesh mesh;
   std::vector<long long> cellOfTet;
   vtkParaAdaptMeshConverter::Options options;
   // Triangles are derived only when the whole mesh has none: otherwise a
   // missing surface triangle is a defect to report, not to hide.
   options.deriveBoundaryTriangles = false;
-  if (!metric && source->GetNumberOfPoints() > 0)
+  if (!error.empty())
+  {
+    // error is set
+  }
+  else if (!metric && source->GetNumberOfPoints() > 0)
   {
     error = "no metric point array: set the input array to a 1-, 6- or 9-component point array";
   }

@@ -9,6 +9,7 @@
 #include "vtkMetricWorkFilter.h"
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
+#include "vtkParaAdaptSeams.h"
 
 #include <vtkAppendFilter.h>
 #include <vtkCellData.h>
@@ -461,6 +462,13 @@ int vtkParallelAdaptFilter::RequestData(
   }
   if (c)
     source = Exchange::WithGlobalIds(input, false, c);
+  // Pieces appended on this rank are one mesh: their seams are not surfaces.
+  source = vtkParaAdaptSeams::MergeRepeatedPoints(source, error);
+  if (AnyRank(!error.empty(), c))
+  {
+    vtkErrorMacro(<< (error.empty() ? "another rank failed: see its message" : badInput + error));
+    return 0;
+  }
 
   // ---- level 1: work, Hilbert partition into ranks x threads parts (or a
   // multiple, for MaximumTetsPerPart), redistributed ----

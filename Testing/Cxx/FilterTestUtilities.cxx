@@ -6,11 +6,19 @@
 #include "vtkParaAdaptMeshConverter.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
+
+#include <vector>
 
 namespace paraadapt_test
 {
@@ -78,5 +86,71 @@ void InvertCell(vtkUnstructuredGrid* grid, vtkIdType c)
   grid->GetCellPoints(c, n, ids);
   const vtkIdType swapped[4] = { ids[1], ids[0], ids[2], ids[3] };
   grid->ReplaceCell(c, 4, swapped);
+}
+void NumberPoints(vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("GlobalPointIds");
+  ids->SetNumberOfTuples(grid->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+    ids->SetValue(p, p);
+  grid->GetPointData()->SetGlobalIds(ids);
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> MakeSeamed(vtkUnstructuredGrid* cube)
+{
+  const vtkIdType np = cube->GetNumberOfPoints(), nc = cube->GetNumberOfCells();
+  vtkIdType tets = 0;
+  for (vtkIdType c = 0; c < nc; ++c)
+    tets += cube->GetCellType(c) == VTK_TETRA;
+  std::vector<vtkIdType> local[2] = { std::vector<vtkIdType>(np, -1),
+    std::vector<vtkIdType>(np, -1) };
+  std::vector<vtkIdType> original; // per seamed point
+  std::vector<int> pieceOf(nc, -1);
+  vtkIdType seenTets = 0;
+  for (int pass = 0; pass < 2; ++pass) // tets first, then the triangles
+  {
+    for (vtkIdType c = 0; c < nc; ++c)
+    {
+      const bool tet = cube->GetCellType(c) == VTK_TETRA;
+      if (tet != (pass == 0))
+        continue;
+      vtkNew<vtkIdList> ids;
+      cube->GetCellPoints(c, ids);
+      int piece = tet ? (seenTets++ < tets / 2 ? 0 : 1) : 0;
+      if (!tet)
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+          piece = local[0][ids->GetId(k)] < 0 ? 1 : piece;
+      pieceOf[c] = piece;
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        if (local[piece][ids->GetId(k)] < 0)
+        {
+          local[piece][ids->GetId(k)] = static_cast<vtkIdType>(original.size());
+          original.push_back(ids->GetId(k));
+        }
+    }
+  }
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  grid->GetPointData()->CopyAllOn(); // the global ids too
+  grid->GetPointData()->CopyAllocate(cube->GetPointData(), original.size());
+  for (std::size_t p = 0; p < original.size(); ++p)
+  {
+    points->InsertNextPoint(cube->GetPoint(original[p]));
+    grid->GetPointData()->CopyData(cube->GetPointData(), original[p], p);
+  }
+  grid->SetPoints(points);
+  grid->Allocate(nc);
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    vtkNew<vtkIdList> ids;
+    cube->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      ids->SetId(k, local[pieceOf[c]][ids->GetId(k)]);
+    grid->InsertNextCell(cube->GetCellType(c), ids);
+  }
+  grid->GetCellData()->ShallowCopy(cube->GetCellData());
+  return grid;
 }
 } // namespace paraadapt_test

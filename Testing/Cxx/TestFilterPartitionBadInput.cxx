@@ -7,6 +7,7 @@
 #include "vtkInterfaceExtractionFilter.h"
 #include "vtkMeshPartitionFilter.h"
 #include "vtkMetricWorkFilter.h"
+#include "vtkParaAdaptSeams.h"
 
 #include <vtkCellData.h>
 #include <vtkCellType.h>
@@ -14,6 +15,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -24,10 +26,13 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
 using paraadapt_test::MakeCube;
+using paraadapt_test::MakeSeamed;
+using paraadapt_test::NumberPoints;
 using paraadapt_test::MessageCapture;
 
 namespace
@@ -740,4 +745,77 @@ TEST(PartitionBadInput, NamedArraysMustBeThereAndBeCellArrays)
       << xc.Errors();
     EXPECT_EQ(vtkUnstructuredGrid::SafeDownCast(x->GetOutputDataObject(0))->GetNumberOfCells(), 0);
   }
+}
+
+// ------------------------------------- pieces appended on one rank (seams)
+
+namespace
+{
+std::vector<int> CellParts(vtkUnstructuredGrid* grid)
+{
+  std::vector<int> parts;
+  vtkDataArray* a = grid->GetCellData()->GetArray("partition");
+  for (vtkIdType c = 0; a && c < a->GetNumberOfTuples(); ++c)
+    parts.push_back(static_cast<int>(a->GetComponent(c, 0)));
+  return parts;
+}
+} // namespace
+
+TEST(PartitionBadInput, PiecesAppendedOnOneRankPartitionAsTheWholeMesh)
+{
+  auto cube = MakeCube(6);
+  NumberPoints(cube);
+  auto seamed = MakeSeamed(cube);
+  ASSERT_GT(seamed->GetNumberOfPoints(), cube->GetNumberOfPoints() + 30); // a seam of copies
+  std::string error;
+  EXPECT_EQ(vtkParaAdaptSeams::MergeRepeatedPoints(cube, error).Get(), cube.Get());
+  EXPECT_EQ(error, "");
+  for (int method : { vtkMeshPartitionFilter::HILBERT, vtkMeshPartitionFilter::BFS_RESTART })
+  {
+    SCOPED_TRACE("method " + std::to_string(method));
+    Partition whole(cube, 5, nullptr, method);
+    Partition pieces(seamed, 5, nullptr, method);
+    ASSERT_EQ(whole.errors, "");
+    ASSERT_EQ(pieces.errors, "");
+    // One point per id, the same parts cell by cell, the same components.
+    EXPECT_EQ(pieces.Output()->GetNumberOfPoints(), cube->GetNumberOfPoints());
+    EXPECT_EQ(CellParts(pieces.Output()), CellParts(whole.Output()));
+    EXPECT_EQ(FieldValues(pieces.Output(), "components_before"),
+      FieldValues(whole.Output(), "components_before"));
+    EXPECT_EQ(FieldValues(pieces.Output(), "interface_faces"),
+      FieldValues(whole.Output(), "interface_faces"));
+    // The seam is not an interface either.
+    Extraction x(whole.Output()), y(pieces.Output());
+    ASSERT_EQ(y.errors, "");
+    EXPECT_EQ(CountCells(y.Interface(), VTK_TETRA), CountCells(x.Interface(), VTK_TETRA));
+    EXPECT_EQ(CountCells(y.Completed(), VTK_TETRA), CountCells(x.Completed(), VTK_TETRA));
+    EXPECT_EQ(y.Interface()->GetNumberOfPoints(), x.Interface()->GetNumberOfPoints());
+  }
+}
+
+TEST(PartitionBadInput, CopiesOfAPointThatLieApartAreNamed)
+{
+  auto cube = MakeCube(3);
+  NumberPoints(cube);
+  auto seamed = MakeSeamed(cube);
+  // The first point whose id an earlier point has: a copy on the seam. Move it.
+  vtkDataArray* ids = seamed->GetPointData()->GetGlobalIds();
+  std::map<long long, vtkIdType> seen;
+  vtkIdType copy = -1;
+  for (vtkIdType p = 0; copy < 0 && p < seamed->GetNumberOfPoints(); ++p)
+    if (!seen.emplace(static_cast<long long>(ids->GetComponent(p, 0)), p).second)
+      copy = p;
+  ASSERT_GE(copy, 0);
+  double x[3];
+  seamed->GetPoint(copy, x);
+  x[0] += 1e-9;
+  seamed->GetPoints()->SetPoint(copy, x);
+  std::string error;
+  vtkParaAdaptSeams::MergeRepeatedPoints(seamed, error);
+  EXPECT_TRUE(Contains(error, "and " + std::to_string(copy) + " have the same global id")) << error;
+  Partition p(seamed, 2, nullptr);
+  EXPECT_TRUE(Contains(p.errors, "the pieces of the mesh do not match")) << p.errors;
+  EXPECT_EQ(p.Output()->GetNumberOfCells(), 0);
+  Extraction e(seamed);
+  EXPECT_TRUE(Contains(e.errors, "the pieces of the mesh do not match")) << e.errors;
 }

@@ -26,6 +26,8 @@
 #include <limits>
 
 using paraadapt_test::MakeCube;
+using paraadapt_test::MakeSeamed;
+using paraadapt_test::NumberPoints;
 using paraadapt_test::MessageCapture;
 
 namespace
@@ -333,4 +335,51 @@ TEST(CavityRemesh, APartitionArrayNamedRefLeavesTheRefsAlone)
     }
   }
   EXPECT_GT(triangles, 0);
+}
+
+TEST(CavityRemesh, PiecesAppendedOnOneRankAreRemeshedAsOneMesh)
+{
+  // A .pvtu of two pieces read on one rank: the seam between them is inside
+  // the cube, not a surface to keep.
+  auto cube = MakeCube(4);
+  Coarsen(cube, 0.25);
+  NumberPoints(cube);
+  auto seamed = MakeSeamed(cube);
+  ASSERT_GT(seamed->GetNumberOfPoints(), cube->GetNumberOfPoints());
+  vtkSmartPointer<vtkUnstructuredGrid> out;
+  ASSERT_EQ(Remesh(seamed, out), "");
+  vtkIdType triangles = 0, inside = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (out->GetCellType(c) != VTK_TRIANGLE)
+      continue;
+    ++triangles;
+    vtkNew<vtkIdList> ids;
+    out->GetCellPoints(c, ids);
+    // On a face of the unit cube, all three points share a coordinate of 0 or 1.
+    bool onFace = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      bool all0 = true, all1 = true;
+      for (vtkIdType i = 0; i < 3; ++i)
+      {
+        const double x = out->GetPoint(ids->GetId(i))[k];
+        all0 = all0 && x == 0.0;
+        all1 = all1 && x == 1.0;
+      }
+      onFace = onFace || all0 || all1;
+    }
+    inside += onFace ? 0 : 1;
+  }
+  EXPECT_GT(triangles, 0);
+  EXPECT_EQ(inside, 0) << "triangles left on the seam";
+  vtkNew<vtkMetricConformityFilter> conformity;
+  conformity->SetController(nullptr);
+  conformity->PrintReportOff();
+  conformity->SetInputData(out);
+  conformity->Update();
+  vtkFieldData* fd = vtkTable::SafeDownCast(conformity->GetOutputDataObject(1))->GetFieldData();
+  for (const char* name : { "non_positive_tets", "over_shared_faces", "uncovered_faces",
+         "overlapping_faces", "orphan_triangles" })
+    EXPECT_EQ(fd->GetArray(name)->GetTuple1(0), 0) << name;
 }
