@@ -4,6 +4,7 @@
 #include "TetMesh.h"
 #include "vtkParaAdaptExchange.h"
 #include "vtkParaAdaptMeshConverter.h"
+#include "vtkParaAdaptSeams.h"
 
 #include <vtkCellType.h>
 #include <vtkCommunicator.h>
@@ -45,20 +46,24 @@ vtkSolutionMetricFilter::~vtkSolutionMetricFilter()
 int vtkSolutionMetricFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   vtkMultiProcessController* c =
     this->Controller && this->Controller->GetNumberOfProcesses() > 1 ? this->Controller : nullptr;
   std::string error;
+  // Pieces appended on this rank are one mesh: a seam must not cut the
+  // patches of the fit. The output has the merged points.
+  vtkSmartPointer<vtkUnstructuredGrid> merged =
+    vtkParaAdaptSeams::MergeRepeatedPoints(vtkUnstructuredGrid::GetData(inputVector[0]), error);
+  vtkUnstructuredGrid* input = merged;
   // The fields: Solution, then the others by name (the same names on every
   // rank, for the collective fit below).
-  vtkDataArray* solution = this->GetInputArrayToProcess(0, inputVector);
+  vtkDataArray* solution = this->GetInputArrayToProcess(0, input);
   std::vector<std::string> names{ solution && solution->GetName()
       ? std::string(solution->GetName())
       : vtkParaAdaptMeshConverter::SelectedArrayName(this, 0) };
   names.insert(names.end(), this->MoreSolutions.begin(), this->MoreSolutions.end());
   std::vector<vtkDataArray*> fields;
-  if (input->GetNumberOfCells() > 0) // an empty piece (a rank holding no cells) has no arrays
+  if (error.empty() && input->GetNumberOfCells() > 0) // an empty piece has no arrays
   {
     if (!solution)
       error = "no solution point array: set Solution to a 1-component point array";

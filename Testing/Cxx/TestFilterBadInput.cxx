@@ -30,6 +30,8 @@
 #include <sstream>
 
 using paraadapt_test::MakeCube;
+using paraadapt_test::MakeSeamed;
+using paraadapt_test::NumberPoints;
 using paraadapt_test::MessageCapture;
 
 namespace
@@ -333,6 +335,50 @@ TEST(BadInput, SolutionMetricGivesAMetricOnGoodInput)
   bool metric = false;
   EXPECT_EQ(SolutionMetricErrors(grid, &metric), "");
   EXPECT_TRUE(metric);
+}
+
+TEST(BadInput, SolutionMetricOfPiecesAppendedOnOneRankIsTheWholeMeshOne)
+{
+  // A .pvtu of two pieces read on one rank: the fit must see across the seam,
+  // so each point gets the metric it gets in the whole mesh.
+  auto grid = CubeWithSolution(4);
+  NumberPoints(grid);
+  auto seamed = MakeSeamed(grid);
+  ASSERT_GT(seamed->GetNumberOfPoints(), grid->GetNumberOfPoints());
+  vtkSmartPointer<vtkUnstructuredGrid> outputs[2];
+  vtkUnstructuredGrid* inputs[2] = { grid, seamed };
+  for (int i = 0; i < 2; ++i)
+  {
+    vtkNew<vtkSolutionMetricFilter> filter;
+    filter->SetController(nullptr);
+    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "u");
+    filter->SetInputData(inputs[i]);
+    MessageCapture capture(filter);
+    filter->Update();
+    ASSERT_EQ(capture.Errors(), "");
+    outputs[i] = filter->GetOutput();
+  }
+  vtkDataArray* whole = outputs[0]->GetPointData()->GetArray("metric");
+  vtkDataArray* pieces = outputs[1]->GetPointData()->GetArray("metric");
+  vtkDataArray* ids = outputs[1]->GetPointData()->GetGlobalIds();
+  ASSERT_NE(whole, nullptr);
+  ASSERT_NE(pieces, nullptr);
+  ASSERT_NE(ids, nullptr);
+  ASSERT_EQ(pieces->GetNumberOfTuples(), grid->GetNumberOfPoints()); // one point per id
+  // Merged points come in first-copy order; the ids are the whole mesh's indices.
+  double worst = 0.0;
+  for (vtkIdType p = 0; p < pieces->GetNumberOfTuples(); ++p)
+  {
+    const auto q = static_cast<vtkIdType>(ids->GetComponent(p, 0));
+    double scale = 0.0, difference = 0.0; // relative to the tensor's largest entry
+    for (int k = 0; k < 6; ++k)
+    {
+      scale = std::max(scale, std::abs(whole->GetComponent(q, k)));
+      difference = std::max(difference, std::abs(pieces->GetComponent(p, k) - whole->GetComponent(q, k)));
+    }
+    worst = std::max(worst, difference / scale);
+  }
+  EXPECT_LT(worst, 1e-9);
 }
 
 TEST(BadInput, SolutionMetricNamesABadSecondSolution)

@@ -41,7 +41,13 @@ paraadapt_add_pvbatch_test(Pvbatch.Partition.1ranks TestPartition.py RANKS 1
 paraadapt_add_pvbatch_test(Pvbatch.Partition.2ranks TestPartition.py RANKS 2
   ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb" "${out}/partition-digest.json" --compare)
 set_tests_properties(Pvbatch.Partition.1ranks PROPERTIES FIXTURES_SETUP partition_digest)
-set_tests_properties(Pvbatch.Partition.2ranks PROPERTIES FIXTURES_REQUIRED partition_digest)
+set_tests_properties(Pvbatch.Partition.2ranks PROPERTIES FIXTURES_REQUIRED partition_digest
+  FIXTURES_SETUP partition_pieces)
+# The 2-rank run's pieces read back on one rank: the 1-rank partition again.
+paraadapt_add_pvbatch_test(Pvbatch.PartitionOfPieces.1rank TestPartitionOfPieces.py RANKS 1
+  ARGS ${plugin} "${out}/partition-digest-pieces.pvtu" "${out}/partition-digest.json")
+set_tests_properties(Pvbatch.PartitionOfPieces.1rank PROPERTIES
+  FIXTURES_REQUIRED "partition_digest;partition_pieces")
 paraadapt_add_pvbatch_test(Pvbatch.InterfaceExtraction.1ranks TestInterfaceExtraction.py RANKS 1
   ARGS ${plugin} "${data}/pragmatic-cube-linear.meshb" "${out}/interface-digest.json")
 paraadapt_add_pvbatch_test(Pvbatch.InterfaceExtraction.2ranks TestInterfaceExtraction.py RANKS 2

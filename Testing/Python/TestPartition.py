@@ -4,7 +4,8 @@
 
 Checks balance, connected components and interface counts for the three
 methods; writes (or, with --compare, compares against) a digest of the Hilbert
-partition, which must be the same for any number of ranks.
+partition, which must be the same for any number of ranks. With --compare
+(more than one rank) it also writes that partition as <digest>-pieces.pvtu.
 """
 import json
 import os
@@ -33,9 +34,13 @@ def field(data, name):
     return [a.GetValue(i) for i in range(a.GetNumberOfTuples())]
 
 
+proxies = {}
+
+
 def partition(method):
     p = MeshPartition(Input=work, Method=method, NumberOfParts=parts, Work=["CELLS", "work"])
     p.UpdatePipeline()
+    proxies[method] = p
     # The piece of every rank (field data are the same on all).
     return [servermanager.Fetch(p, r) for r in range(ranks)]
 
@@ -92,6 +97,9 @@ if default_name != "work" or default_part_work != digest["part_work"]:
     failures.append("the default Work selection (%r) is not the work array" % default_name)
 
 if compare:
+    # The pieces as this run holds them, for Pvbatch.PartitionOfPieces to read
+    # back on one rank (TestPartitionOfPieces.py).
+    pa.write_pvtu(proxies["Hilbert"], os.path.splitext(digest_file)[0] + "-pieces.pvtu")
     serial = json.load(open(digest_file))
     changed = sum(1 for a, b in zip(serial["parts"], digest["parts"]) if a != b)
     print("Hilbert partition with %d ranks vs 1 rank: %d of %d cells differ" % (ranks, changed, len(digest["parts"])))
