@@ -97,6 +97,8 @@
     <SourceProxy name="SolutionMetric" class="vtkSolutionMetricFilter" label="Solution Metric">
       <Documentation short_help="A metric from a solution field: the multiscale Lp metric of its Hessian."
                      long_help="Adds the point array metric that controls the Lp norm of a field's interpolation error.">
+        Points that one global id names more than once on a rank (the pieces of a .pvtu
+        read on fewer ranks) are merged first, so the output may have fewer points.
         Adds a 6-component point array named metric (XX, YY, ZZ, XY, YZ, XZ) from a point
         scalar field u: M = D det(|H|)^(-1/(2p+3)) |H|, H the Hessian of u recovered at
         every point by a least-squares quadratic fit over its neighbours, |H| with positive

@@ -110,7 +110,7 @@ int vtkCavityRemeshFilter::RequestData(
   std::string seamError;
   source = vtkParaAdaptSeams::MergeRepeatedPoints(source, seamError);
   if (!seamError.empty())
-    vtkErrorMacro(<< seamError);
+    vtkErrorMacro(<< vtkParaAdaptExchange::OnRank(this->Controller, seamError));
   vtkUnstructuredGrid* input = source;
   paraadapt::TetMesh mesh;
   paraadapt::RemeshResult result;

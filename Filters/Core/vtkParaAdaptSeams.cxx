@@ -2,11 +2,11 @@
 
 #include "RepeatedIds.h"
 
+#include <vtkAOSDataArrayTemplate.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -27,17 +27,41 @@ std::vector<GlobalId> IdsOf(vtkDataArray* ids)
 {
   const vtkIdType n = ids->GetNumberOfTuples();
   std::vector<GlobalId> out(static_cast<std::size_t>(n));
-  if (auto* typed = vtkIdTypeArray::FastDownCast(ids))
-  {
-    const vtkIdType* values = typed->GetPointer(0);
-    std::copy(values, values + n, out.begin());
-  }
+  // 64-bit ids exactly (GetComponent would pass them through a double).
+  if (auto* longLong = vtkAOSDataArrayTemplate<long long>::FastDownCast(ids))
+    std::copy(longLong->GetPointer(0), longLong->GetPointer(0) + n, out.begin());
+  else if (auto* asLong = vtkAOSDataArrayTemplate<long>::FastDownCast(ids))
+    std::copy(asLong->GetPointer(0), asLong->GetPointer(0) + n, out.begin());
   else
-  {
     for (vtkIdType p = 0; p < n; ++p)
       out[p] = static_cast<GlobalId>(ids->GetComponent(p, 0));
-  }
   return out;
+}
+
+/// Whether the merge can read everything it copies: cells naming existing
+/// points, no polyhedron face streams, every point array one tuple a point.
+/// A grid that fails is handed on as it is, for the filters' own checks to
+/// name the problem.
+bool Mergeable(vtkUnstructuredGrid* grid)
+{
+  const vtkIdType n = grid->GetNumberOfPoints();
+  if (grid->GetFaces())
+    return false;
+  vtkPointData* pd = grid->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+    if (pd->GetAbstractArray(a) && pd->GetAbstractArray(a)->GetNumberOfTuples() != n)
+      return false;
+  vtkCellArray* cells = grid->GetCells();
+  if (!cells)
+    return true;
+  vtkDataArray* connectivity = cells->GetConnectivityArray();
+  for (vtkIdType i = 0; i < connectivity->GetNumberOfValues(); ++i)
+  {
+    const double v = connectivity->GetComponent(i, 0);
+    if (v < 0 || v >= n)
+      return false;
+  }
+  return true;
 }
 
 /// The cells' point ids through `to`, in place (a deep copy of the cells).
@@ -66,7 +90,7 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkParaAdaptSeams::MergeRepeatedPoints(
   }
   const std::vector<GlobalId> ids = IdsOf(idArray);
   const std::vector<Index> first = paraadapt::FirstPointOfEachId(ids);
-  if (first.empty())
+  if (first.empty() || !Mergeable(grid))
   {
     return grid;
   }

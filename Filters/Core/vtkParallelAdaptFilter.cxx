@@ -467,6 +467,8 @@ int vtkParallelAdaptFilter::RequestData(
   if (AnyRank(!error.empty(), c))
   {
     vtkErrorMacro(<< (error.empty() ? "another rank failed: see its message" : badInput + error));
+    if (rank == 0)
+      RemoveEmptyDirectory(scratchDir);
     return 0;
   }
 

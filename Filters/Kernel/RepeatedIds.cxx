@@ -7,7 +7,7 @@ namespace paraadapt
 {
 namespace
 {
-/// Open addressing on the ids themselves: slot of id, or where it goes.
+/// Open addressing on the ids themselves: a slot is taken once it has a point.
 class IdSlots
 {
 public:
@@ -17,16 +17,16 @@ public:
     while (size < 2 * n)
       size *= 2;
     this->Mask = size - 1;
-    this->Ids.assign(size, Empty);
+    this->Ids.assign(size, 0);
     this->Points.assign(size, InvalidIndex);
   }
   /// The first point given with `id`, after storing `p` for it if none was.
   Index FirstOr(GlobalId id, Index p)
   {
     std::size_t s = Hash(id) & this->Mask;
-    while (this->Ids[s] != Empty && this->Ids[s] != id)
+    while (this->Points[s] != InvalidIndex && this->Ids[s] != id)
       s = (s + 1) & this->Mask;
-    if (this->Ids[s] == Empty)
+    if (this->Points[s] == InvalidIndex)
     {
       this->Ids[s] = id;
       this->Points[s] = p;
@@ -35,12 +35,14 @@ public:
   }
 
 private:
-  // Global ids are >= 0 in every file and filter of ParaAdapt; a negative id
-  // is stored too, except this one value, which a user's ids would not hit.
-  static constexpr GlobalId Empty = INT64_MIN;
+  /// Every bit of the id reaches the low bits that the mask keeps (ids that
+  /// are multiples of a large power of two would otherwise share slots).
   static std::size_t Hash(GlobalId id)
   {
-    return static_cast<std::size_t>(static_cast<std::uint64_t>(id) * 0x9E3779B97F4A7C15ull >> 16);
+    std::uint64_t x = static_cast<std::uint64_t>(id);
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<std::size_t>(x ^ (x >> 31));
   }
   std::size_t Mask = 0;
   std::vector<GlobalId> Ids;

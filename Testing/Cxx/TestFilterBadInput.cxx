@@ -342,6 +342,15 @@ TEST(BadInput, SolutionMetricOfPiecesAppendedOnOneRankIsTheWholeMeshOne)
   // A .pvtu of two pieces read on one rank: the fit must see across the seam,
   // so each point gets the metric it gets in the whole mesh.
   auto grid = CubeWithSolution(4);
+  // Not a quadratic, which any patch fits exactly: a patch cut at the seam
+  // would give another Hessian.
+  vtkDataArray* u = grid->GetPointData()->GetArray("u");
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    grid->GetPoint(p, x);
+    u->SetComponent(p, 0, std::sin(3 * x[0]) * std::exp(x[1]) + x[2] * x[2] * x[2]);
+  }
   NumberPoints(grid);
   auto seamed = MakeSeamed(grid);
   ASSERT_GT(seamed->GetNumberOfPoints(), grid->GetNumberOfPoints());

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <map>
 #include <random>
 
@@ -43,6 +44,21 @@ TEST(RepeatedIds, EachCopyNamesTheFirstPointOfItsId)
   const std::vector<Index> wide = FirstPointOfEachId({ 1LL << 40, 9, 1LL << 40, -3, 9 });
   const std::vector<Index> wideExpected{ 0, 1, 0, 3, 1 };
   EXPECT_EQ(wide, wideExpected);
+  // The extremes of the id type, in the bitmap's range arithmetic and the hash set.
+  const GlobalId low = INT64_MIN, high = INT64_MAX;
+  const std::vector<Index> extremes = FirstPointOfEachId({ high, low, 0, low, high });
+  const std::vector<Index> extremesExpected{ 0, 1, 2, 1, 0 };
+  EXPECT_EQ(extremes, extremesExpected);
+  EXPECT_TRUE(FirstPointOfEachId({ low, low + 1, high - 1, high }).empty());
+  // Multiples of a large power of two all differ in their high bits only.
+  std::vector<GlobalId> strided;
+  for (GlobalId k = 0; k < 20000; ++k)
+    strided.push_back(k << 40);
+  EXPECT_TRUE(FirstPointOfEachId(strided).empty());
+  strided.push_back(GlobalId(777) << 40);
+  const std::vector<Index> last = FirstPointOfEachId(strided);
+  ASSERT_EQ(last.size(), strided.size());
+  EXPECT_EQ(last.back(), 777);
 }
 
 TEST(RepeatedIds, RandomIdsAgreeWithAMap)
