@@ -52,6 +52,20 @@ void Coarsen(vtkUnstructuredGrid* grid, double factor)
     for (int c = 0; c < 6; ++c)
       m->SetComponent(i, c, m->GetComponent(i, c) * factor);
 }
+
+/// The validity counts of MetricConformity on `out` are all 0.
+void ExpectValid(vtkUnstructuredGrid* out)
+{
+  vtkNew<vtkMetricConformityFilter> conformity;
+  conformity->SetController(nullptr);
+  conformity->PrintReportOff();
+  conformity->SetInputData(out);
+  conformity->Update();
+  vtkFieldData* fd = vtkTable::SafeDownCast(conformity->GetOutputDataObject(1))->GetFieldData();
+  for (const char* name : { "non_positive_tets", "over_shared_faces", "uncovered_faces",
+         "overlapping_faces", "orphan_triangles" })
+    EXPECT_EQ(fd->GetArray(name)->GetTuple1(0), 0) << name;
+}
 } // namespace
 
 TEST(CavityRemesh, AdaptsAndCarriesPointArrays)
@@ -86,15 +100,7 @@ TEST(CavityRemesh, AdaptsAndCarriesPointArrays)
   ASSERT_NE(report, nullptr);
   EXPECT_GE(report->GetNumberOfValues(), 2);
 
-  vtkNew<vtkMetricConformityFilter> conformity;
-  conformity->SetController(nullptr);
-  conformity->PrintReportOff();
-  conformity->SetInputData(out);
-  conformity->Update();
-  vtkFieldData* fd = vtkTable::SafeDownCast(conformity->GetOutputDataObject(1))->GetFieldData();
-  for (const char* name : { "non_positive_tets", "over_shared_faces", "uncovered_faces",
-         "overlapping_faces", "orphan_triangles" })
-    EXPECT_EQ(fd->GetArray(name)->GetTuple1(0), 0) << name;
+  ExpectValid(out);
 }
 
 TEST(CavityRemesh, MissingMetricIsAnError)
@@ -373,13 +379,5 @@ TEST(CavityRemesh, PiecesAppendedOnOneRankAreRemeshedAsOneMesh)
   }
   EXPECT_GT(triangles, 0);
   EXPECT_EQ(inside, 0) << "triangles left on the seam";
-  vtkNew<vtkMetricConformityFilter> conformity;
-  conformity->SetController(nullptr);
-  conformity->PrintReportOff();
-  conformity->SetInputData(out);
-  conformity->Update();
-  vtkFieldData* fd = vtkTable::SafeDownCast(conformity->GetOutputDataObject(1))->GetFieldData();
-  for (const char* name : { "non_positive_tets", "over_shared_faces", "uncovered_faces",
-         "overlapping_faces", "orphan_triangles" })
-    EXPECT_EQ(fd->GetArray(name)->GetTuple1(0), 0) << name;
+  ExpectValid(out);
 }
