@@ -268,18 +268,13 @@ int vtkMetricConformityFilter::RequestData(
   // Triangles are derived only when the whole mesh has none: otherwise a
   // missing surface triangle is a defect to report, not to hide.
   options.deriveBoundaryTriangles = false;
-  if (!error.empty())
-  {
-    // error is set
-  }
-  else if (!metric && source->GetNumberOfPoints() > 0)
+  if (error.empty() && !metric && source->GetNumberOfPoints() > 0)
   {
     error = "no metric point array: set the input array to a 1-, 6- or 9-component point array";
   }
-  else if (!vtkParaAdaptMeshConverter::ToTetMesh(
-             source, metric, options, mesh, error, &cellOfTet))
+  if (error.empty())
   {
-    // error is set
+    vtkParaAdaptMeshConverter::ToTetMesh(source, metric, options, mesh, error, &cellOfTet);
   }
   if (Exchange::AnyRank(!error.empty(), controller))
   {

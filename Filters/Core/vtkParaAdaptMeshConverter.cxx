@@ -107,12 +107,7 @@ bool ReadPoints(vtkUnstructuredGrid* input, TetMesh& mesh, std::string& error)
   }
   if (vtkDataArray* ids = input->GetPointData()->GetGlobalIds())
   {
-    mesh.pointGlobalIds.resize(static_cast<size_t>(n));
-    const GlobalIdReader id(ids);
-    for (vtkIdType p = 0; p < n; ++p)
-    {
-      mesh.pointGlobalIds[p] = static_cast<paraadapt::GlobalId>(id(p));
-    }
+    mesh.pointGlobalIds = vtkParaAdaptMeshConverter::ReadGlobalIds(ids, n);
   }
   return true;
 }
@@ -409,6 +404,18 @@ std::vector<long long> vtkParaAdaptMeshConverter::GlobalIdsOfTets(
     }
   }
   return tetIds;
+}
+
+std::vector<std::int64_t> vtkParaAdaptMeshConverter::ReadGlobalIds(
+  vtkDataArray* ids, vtkIdType count)
+{
+  std::vector<std::int64_t> out(static_cast<std::size_t>(count));
+  const GlobalIdReader id(ids);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    out[i] = id(i);
+  }
+  return out;
 }
 
 void vtkParaAdaptMeshConverter::SizeForFilling(vtkDataArray* array, vtkIdType tuples)

@@ -19,6 +19,7 @@
 #include "ParaAdaptFiltersCoreModule.h" // for export macro
 #include "vtkType.h"                    // for vtkIdType
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,10 @@ public:
    */
   static std::vector<long long> GlobalIdsOfTets(vtkUnstructuredGrid* input,
     const std::vector<long long>& cellOfTet, paraadapt::TetMesh& mesh);
+
+  /// The first `count` values of a global id array, exactly: 64-bit integer
+  /// arrays are read as integers, not through doubles.
+  static std::vector<std::int64_t> ReadGlobalIds(vtkDataArray* ids, vtkIdType count);
 
   /// Reads a metric array (1, 6 or 9 components) into 6 doubles per point.
   static bool ConvertMetric(vtkDataArray* metric, std::vector<double>& out, std::string& error,

@@ -1,8 +1,8 @@
 #include "vtkParaAdaptSeams.h"
 
 #include "RepeatedIds.h"
+#include "vtkParaAdaptMeshConverter.h"
 
-#include <vtkAOSDataArrayTemplate.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -23,20 +23,20 @@ namespace
 using paraadapt::GlobalId;
 using paraadapt::Index;
 
-std::vector<GlobalId> IdsOf(vtkDataArray* ids)
+/// Whether every point id of the cells is in [0, n).
+struct PointsInRange
 {
-  const vtkIdType n = ids->GetNumberOfTuples();
-  std::vector<GlobalId> out(static_cast<std::size_t>(n));
-  // 64-bit ids exactly (GetComponent would pass them through a double).
-  if (auto* longLong = vtkAOSDataArrayTemplate<long long>::FastDownCast(ids))
-    std::copy(longLong->GetPointer(0), longLong->GetPointer(0) + n, out.begin());
-  else if (auto* asLong = vtkAOSDataArrayTemplate<long>::FastDownCast(ids))
-    std::copy(asLong->GetPointer(0), asLong->GetPointer(0) + n, out.begin());
-  else
-    for (vtkIdType p = 0; p < n; ++p)
-      out[p] = static_cast<GlobalId>(ids->GetComponent(p, 0));
-  return out;
-}
+  vtkIdType n;
+  bool& inRange;
+  template <class CellState>
+  void operator()(CellState& state) const
+  {
+    auto* connectivity = state.GetConnectivity();
+    const auto* v = connectivity->GetPointer(0);
+    for (vtkIdType i = 0, count = connectivity->GetNumberOfValues(); i < count; ++i)
+      this->inRange = this->inRange && v[i] >= 0 && v[i] < this->n;
+  }
+};
 
 /// Whether the merge can read everything it copies: cells naming existing
 /// points, no polyhedron face streams, every point array one tuple a point.
@@ -51,17 +51,10 @@ bool Mergeable(vtkUnstructuredGrid* grid)
   for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
     if (pd->GetAbstractArray(a) && pd->GetAbstractArray(a)->GetNumberOfTuples() != n)
       return false;
-  vtkCellArray* cells = grid->GetCells();
-  if (!cells)
-    return true;
-  vtkDataArray* connectivity = cells->GetConnectivityArray();
-  for (vtkIdType i = 0; i < connectivity->GetNumberOfValues(); ++i)
-  {
-    const double v = connectivity->GetComponent(i, 0);
-    if (v < 0 || v >= n)
-      return false;
-  }
-  return true;
+  bool inRange = true;
+  if (vtkCellArray* cells = grid->GetCells())
+    cells->Visit(PointsInRange{ n, inRange });
+  return inRange;
 }
 
 /// The cells' point ids through `to`, in place (a deep copy of the cells).
@@ -88,7 +81,8 @@ vtkSmartPointer<vtkUnstructuredGrid> vtkParaAdaptSeams::MergeRepeatedPoints(
   {
     return grid;
   }
-  const std::vector<GlobalId> ids = IdsOf(idArray);
+  const std::vector<GlobalId> ids =
+    vtkParaAdaptMeshConverter::ReadGlobalIds(idArray, grid->GetNumberOfPoints());
   const std::vector<Index> first = paraadapt::FirstPointOfEachId(ids);
   if (first.empty() || !Mergeable(grid))
   {

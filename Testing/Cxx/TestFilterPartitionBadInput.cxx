@@ -819,3 +819,19 @@ TEST(PartitionBadInput, CopiesOfAPointThatLieApartAreNamed)
   Extraction e(seamed);
   EXPECT_TRUE(Contains(e.errors, "the pieces of the mesh do not match")) << e.errors;
 }
+
+TEST(PartitionBadInput, PiecesWithACellNamingNoPointGetTheConvertersError)
+{
+  // The merge does not read what it cannot: the grid goes on unmerged, and
+  // the conversion names the cell.
+  auto cube = MakeCube(3);
+  NumberPoints(cube);
+  auto seamed = MakeSeamed(cube);
+  vtkNew<vtkIdList> ids;
+  seamed->GetCellPoints(0, ids);
+  ids->SetId(2, seamed->GetNumberOfPoints() + 5);
+  seamed->ReplaceCell(0, static_cast<int>(ids->GetNumberOfIds()), ids->GetPointer(0));
+  Partition p(seamed, 2, nullptr);
+  EXPECT_TRUE(Contains(p.errors, "which does not exist")) << p.errors;
+  EXPECT_EQ(p.Output()->GetNumberOfCells(), 0);
+}
